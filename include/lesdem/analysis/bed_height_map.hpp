@@ -26,13 +26,17 @@ struct BedGrid {
   std::size_t nz = 1;    ///< bins in z, >= 1
   bool periodic_z = true;  ///< grains near z edges also cover bins across the boundary
 
+  /// Length covered in x, nx dx, m.
   double lx() const { return dx * static_cast<double>(nx); }
+  /// Width covered in z (the period when periodic_z), nz dz, m.
   double lz() const { return dz * static_cast<double>(nz); }
-  /// Bin centres, m.
+  /// Centre of bin i in x, m.
   double x(std::size_t i) const { return x0 + (static_cast<double>(i) + 0.5) * dx; }
+  /// Centre of bin k in z, m.
   double z(std::size_t k) const { return z0 + (static_cast<double>(k) + 0.5) * dz; }
   /// Flat index: x fastest (VTK order), h[i + nx * k].
   std::size_t index(std::size_t i, std::size_t k) const { return i + nx * k; }
+  /// Throws lesdem::Error unless dx, dz > 0 and nx, nz >= 1.
   void validate() const {
     require_positive("bed grid dx", dx);
     require_positive("bed grid dz", dz);
@@ -56,6 +60,7 @@ struct BedGrid {
 /// periodic in z, truncated at 3 sigma and renormalised at the x ends.
 class BedHeightMap {
  public:
+  /// A map of zero heights over `grid` (validated; throws lesdem::Error when invalid).
   explicit BedHeightMap(BedGrid grid) : grid_(grid) {
     grid_.validate();
     h_.assign(grid_.nx * grid_.nz, 0.0);
@@ -109,15 +114,22 @@ class BedHeightMap {
     require_non_negative("bed height map smoothing sigma", sigma);
     sigma_ = sigma;
   }
+  /// Gaussian smoothing width, m (0 = none).
   double smoothing() const { return sigma_; }
 
+  /// The bins.
   const BedGrid& grid() const { return grid_; }
+  /// Bins in x.
   std::size_t nx() const { return grid_.nx; }
+  /// Bins in z.
   std::size_t nz() const { return grid_.nz; }
   /// Heights, m, x fastest.
   std::span<const double> heights() const { return h_; }
+  /// Heights, m, x fastest (writable).
   std::span<double> heights() { return h_; }
+  /// Height of bin (i, k), m.
   double operator()(std::size_t i, std::size_t k) const { return h_[grid_.index(i, k)]; }
+  /// Height of bin (i, k), m (writable).
   double& operator()(std::size_t i, std::size_t k) { return h_[grid_.index(i, k)]; }
 
   /// Bilinear interpolation between bin centres (periodic in z, clamped in x), m.

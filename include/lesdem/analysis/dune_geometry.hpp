@@ -29,7 +29,10 @@ struct DuneOptions {
 
 /// A point of the (x, z) plane, m.
 struct PointXZ {
+  /// Streamwise (x) and transverse (z) coordinates, m.
+  ///@{
   double x = 0.0, z = 0.0;
+  ///@}
 };
 
 /// Measurements of one dune (all lengths m, flow along +x, z transverse).
@@ -53,26 +56,38 @@ struct PointXZ {
 /// bare gap), then centroid and tips are wrapped back into [z0, z0 + lz).
 struct DuneGeometry {
   bool found = false;          ///< false when no bin exceeds the threshold
-  double threshold = 0.0;
+  double threshold = 0.0;      ///< footprint threshold used, m
   double area = 0.0;           ///< footprint area, m^2
   double volume = 0.0;         ///< bed volume above the floor over the footprint, m^3
   PointXZ centroid;            ///< area-weighted
   PointXZ volume_centroid;     ///< h-weighted
-  double x_min = 0.0, x_max = 0.0, z_min = 0.0, z_max = 0.0;  ///< z unwrapped
+  /// Bounds of the outline, m (z unwrapped).
+  ///@{
+  double x_min = 0.0, x_max = 0.0, z_min = 0.0, z_max = 0.0;
+  ///@}
   double length = 0.0;         ///< L, m
   double width = 0.0;          ///< W, m
+  /// Crest position x and height h on the centreline profile, m.
+  ///@{
   double x_crest = 0.0, h_crest = 0.0;
-  double x_stoss = 0.0, x_lee = 0.0;  ///< toes on the symmetry line
+  ///@}
+  /// Stoss (upstream) and lee (downstream) toes on the symmetry line, m.
+  ///@{
+  double x_stoss = 0.0, x_lee = 0.0;
+  ///@}
   double centreline_length = 0.0;     ///< x_lee - x_stoss
   PointXZ horn_tip[2];                ///< [0]: z < zc side, [1]: z > zc side
-  double horn_length_side[2] = {0.0, 0.0};
+  double horn_length_side[2] = {0.0, 0.0};  ///< x_tip - x_lee per side ([0]: z < zc), m
   double horn_length = 0.0;           ///< L_h
-  bool horns_detected = false;
+  bool horns_detected = false;       ///< both sides exceed horn_min_length
   bool spans_width = false;           ///< footprint touches every z column (W = lz)
   std::vector<PointXZ> outline;       ///< z wrapped into the domain
   std::vector<std::uint8_t> footprint;  ///< 1 in footprint bins, index i + nx k
-  std::vector<double> centreline_x, centreline_h;  ///< profile h(x, zc)
-  BedGrid grid;
+  /// Centreline profile h(x, zc): bin-centre x and height h, m.
+  ///@{
+  std::vector<double> centreline_x, centreline_h;
+  ///@}
+  BedGrid grid;                       ///< bins of the measured map
 
   /// -1 / +1 when (x, z) lies in the footprint downstream of the lee toe on the z < zc /
   /// z > zc side (a horn), 0 otherwise.

@@ -19,15 +19,33 @@ namespace lesdem::analysis {
 
 /// One sample of a dune's geometry (the scalar part of DuneGeometry), SI units.
 struct DuneSample {
-  double t = 0.0;
-  bool found = false;
-  double xc = 0.0, zc = 0.0;  ///< area-weighted centroid
-  double xv = 0.0, zv = 0.0;  ///< volume-weighted centroid
+  double t = 0.0;       ///< simulated time, s
+  bool found = false;   ///< DuneGeometry::found
+  /// Area-weighted centroid, m.
+  ///@{
+  double xc = 0.0, zc = 0.0;
+  ///@}
+  /// Volume-weighted centroid, m.
+  ///@{
+  double xv = 0.0, zv = 0.0;
+  ///@}
+  /// L, W and L_h, m.
+  ///@{
   double length = 0.0, width = 0.0, horn_length = 0.0;
+  ///@}
+  /// Horn length of the z < zc side (left) and z > zc side (right), m.
+  ///@{
   double horn_left = 0.0, horn_right = 0.0;
+  ///@}
+  /// Crest x and height, stoss and lee toes on the symmetry line, m.
+  ///@{
   double x_crest = 0.0, h_crest = 0.0, x_stoss = 0.0, x_lee = 0.0;
+  ///@}
+  /// Footprint area (m^2) and volume (m^3).
+  ///@{
   double area = 0.0, volume = 0.0;
-  bool horns = false;
+  ///@}
+  bool horns = false;   ///< DuneGeometry::horns_detected
 };
 
 /// Options of DuneTracker's derived time scales.
@@ -41,7 +59,7 @@ struct DuneTrackerOptions {
   /// Final values: means over the last `final_fraction` of the samples (default 0.2), and
   /// at least `final_samples` (default 3) samples.
   double final_fraction = 0.2;
-  int final_samples = 3;
+  int final_samples = 3;  ///< minimum samples of the final window, >= 1 (default 3)
   /// Fit the celerity to the volume-weighted centroid instead of the area-weighted one.
   bool volume_centroid = false;
 };
@@ -50,19 +68,23 @@ struct DuneTrackerOptions {
 struct DuneTimescales {
   LinearFit celerity_fit;  ///< x-centroid vs t over [fit_from, fit_to]
   double celerity = std::numeric_limits<double>::quiet_NaN();  ///< C, m/s
+  /// Time interval of the celerity fit, s (the stable part when it has >= 3 samples, else all).
+  ///@{
   double fit_from = std::numeric_limits<double>::quiet_NaN(), fit_to = std::numeric_limits<double>::quiet_NaN();
+  ///@}
   double length_eq = std::numeric_limits<double>::quiet_NaN();  ///< L_eq, m
-  double width_eq = std::numeric_limits<double>::quiet_NaN();
-  double horn_length_eq = std::numeric_limits<double>::quiet_NaN();
+  double width_eq = std::numeric_limits<double>::quiet_NaN();   ///< W_eq, m
+  double horn_length_eq = std::numeric_limits<double>::quiet_NaN();  ///< L_h,eq, m
   double t_c = std::numeric_limits<double>::quiet_NaN();        ///< L_eq / C, s
   double t_horns = std::numeric_limits<double>::quiet_NaN();    ///< horns appear, s
   double t_stable = std::numeric_limits<double>::quiet_NaN();   ///< shape stops changing, s
-  bool stable = false;
+  bool stable = false;  ///< the whole final window lies within stable_tolerance
 };
 
 /// Collects DuneSamples (add() after each measure_dune()) and derives the time scales.
 class DuneTracker {
  public:
+  /// Validates `opt` (throws lesdem::Error outside the ranges of DuneTrackerOptions).
   explicit DuneTracker(DuneTrackerOptions opt = {}) : opt_(opt) {
     require_at_least("dune tracker horn_persistence", opt.horn_persistence, 1);
     require_in_range("dune tracker stable_tolerance", opt.stable_tolerance, 0.0, 1.0, {false, false});
@@ -70,6 +92,7 @@ class DuneTracker {
     require_at_least("dune tracker final_samples", opt.final_samples, 1);
   }
 
+  /// Adds the scalar part of `g` measured at time t (s); t must exceed the previous sample's.
   void add(double t, const DuneGeometry& g) {
     DuneSample s;
     s.t = t;
@@ -83,6 +106,7 @@ class DuneTracker {
     s.horns = g.horns_detected;
     add(s);
   }
+  /// Adds a sample; throws lesdem::Error unless s.t exceeds the previous sample's time.
   void add(const DuneSample& s) {
     if (!samples_.empty() && !(s.t > samples_.back().t))
       throw Error("dune tracker sample time", std::to_string(s.t),
@@ -94,6 +118,7 @@ class DuneTracker {
     while (!samples_.empty() && samples_.back().t > t) samples_.pop_back();
   }
 
+  /// The samples, in time order.
   const std::vector<DuneSample>& samples() const { return samples_; }
 
   /// Celerity fit of the centroid x position against t over samples with t in [t0, t1].
@@ -171,6 +196,7 @@ class DuneTracker {
                  s.horns ? 1.0 : 0.0});
     return t;
   }
+  /// Writes table() to `path` atomically.
   void write_csv(const std::filesystem::path& path) const { table().write(path); }
 
   /// Saves the samples into a checkpoint under `prefix` (e.g. "dune/"), for --resume.

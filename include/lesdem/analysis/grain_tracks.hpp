@@ -22,9 +22,13 @@ namespace lesdem::analysis {
 /// 4 doubles per grain per record.
 class GrainTracks {
  public:
+  /// The sampled trajectory of one grain.
   struct Track {
-    std::uint64_t id = 0;
+    std::uint64_t id = 0;  ///< stable grain id
+    /// Sample times (s) and positions (m), one entry per frame the grain was present in.
+    ///@{
     std::vector<double> t, x, y, z;
+    ///@}
     bool removed = false;  ///< absent from a later frame (left at the outlet)
   };
 
@@ -60,12 +64,15 @@ class GrainTracks {
     for (std::size_t s = 0; s < tracks_.size(); ++s)
       if (!seen_[s] && !tracks_[s].t.empty()) tracks_[s].removed = true;
   }
+  /// record() from a vector of ids.
   template <class Id>
   void record(double t, const std::vector<Id>& ids, std::span<const double> positions) {
     record(t, std::span<const Id>(ids), positions);
   }
 
+  /// Every track, in the order of the ids given to the constructor.
   const std::vector<Track>& tracks() const { return tracks_; }
+  /// The track of grain `id`; throws lesdem::Error for an id not followed.
   const Track& track(std::uint64_t id) const {
     const auto it = slot_.find(id);
     if (it == slot_.end()) throw Error("grain track id", std::to_string(id), "an id given to GrainTracks");

@@ -91,20 +91,26 @@ class PlaneFluxCounter {
     return events_;
   }
 
+  /// update() from a vector of ids.
   template <std::integral Id>
   const std::vector<CrossingEvent>& update(double t, const std::vector<Id>& ids, std::span<const double> positions,
                                            std::span<const double> masses = {}) {
     return update(t, std::span<const Id>(ids), positions, masses);
   }
 
+  /// Plane x positions, m, in the order given.
   const std::vector<double>& planes() const { return planes_; }
+  /// Counting interval, s.
   double interval() const { return interval_; }
   /// Number of intervals with storage (the last one may still be filling).
   std::size_t intervals() const { return down_.size(); }
+  /// Start time of interval m, t0 + m interval, s.
   double interval_start(std::size_t m) const { return t0_ + static_cast<double>(m) * interval_; }
-  /// Grains crossing plane p downstream / upstream in interval m; net = down - up.
+  /// Grains crossing plane p downstream (+x) in interval m.
   double down(std::size_t p, std::size_t m) const { return at(down_, p, m); }
+  /// Grains crossing plane p upstream (-x) in interval m.
   double up(std::size_t p, std::size_t m) const { return at(up_, p, m); }
+  /// Net count down - up of plane p in interval m.
   double net(std::size_t p, std::size_t m) const { return down(p, m) - up(p, m); }
   /// Net mass (kg) crossing plane p in interval m.
   double net_mass(std::size_t p, std::size_t m) const { return at(mass_, p, m); }

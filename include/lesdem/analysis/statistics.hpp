@@ -17,11 +17,11 @@ namespace lesdem::analysis {
 
 /// y = slope * x + intercept fitted by least squares.
 struct LinearFit {
-  double slope = std::numeric_limits<double>::quiet_NaN();
-  double intercept = std::numeric_limits<double>::quiet_NaN();
+  double slope = std::numeric_limits<double>::quiet_NaN();      ///< NaN with < 2 points or equal x
+  double intercept = std::numeric_limits<double>::quiet_NaN();  ///< y at x = 0
   double slope_stderr = std::numeric_limits<double>::quiet_NaN();  ///< NaN with < 3 points
-  double r2 = std::numeric_limits<double>::quiet_NaN();
-  std::size_t points = 0;
+  double r2 = std::numeric_limits<double>::quiet_NaN();  ///< coefficient of determination
+  std::size_t points = 0;  ///< number of pairs given
 };
 
 /// Ordinary least squares over the pairs (x[i], y[i]). Needs >= 2 points with distinct x;
@@ -53,9 +53,9 @@ inline LinearFit fit_line(std::span<const double> x, std::span<const double> y) 
 
 /// Mean and (sample, n - 1) standard deviation.
 struct MeanStd {
-  double mean = std::numeric_limits<double>::quiet_NaN();
-  double std = std::numeric_limits<double>::quiet_NaN();
-  std::size_t n = 0;
+  double mean = std::numeric_limits<double>::quiet_NaN();  ///< arithmetic mean
+  double std = std::numeric_limits<double>::quiet_NaN();   ///< sample standard deviation (n - 1)
+  std::size_t n = 0;  ///< number of values
 };
 inline MeanStd mean_std(std::span<const double> v) {
   MeanStd m;
@@ -133,9 +133,18 @@ inline double mode_of(std::span<const double> at, std::span<const double> densit
 /// Histogram over [lo, hi) with `bins` equal bins. counts: raw; frequency: counts / n
 /// (n = all samples, including those outside the range); density: frequency / bin width.
 struct Histogram {
+  /// Range [lo, hi).
+  ///@{
   double lo = 0.0, hi = 1.0;
+  ///@}
+  /// Per bin: centre, raw count, count / total, frequency / bin width.
+  ///@{
   std::vector<double> centres, counts, frequency, density;
+  ///@}
+  /// Number of samples: all, and those outside [lo, hi).
+  ///@{
   std::size_t total = 0, outside = 0;
+  ///@}
 };
 inline Histogram histogram(std::span<const double> samples, double lo, double hi, std::size_t bins) {
   if (!(hi > lo)) throw Error("histogram range", std::to_string(lo) + " .. " + std::to_string(hi), "hi > lo");
@@ -196,7 +205,7 @@ inline std::vector<double> vector_component(std::span<const double> vectors, int
 /// 90 deg and the horns' tips of a barchan point to about 240 and 300 deg.
 struct PolarPosition {
   double radius = 0.0;  ///< |r1 - rc| / R
-  double phi_deg = 0.0;
+  double phi_deg = 0.0;  ///< angle phi, degrees in [0, 360)
 };
 inline PolarPosition polar_about(double x, double z, double xc, double zc, double R) {
   require_positive("polar normalising radius R", R);
@@ -211,8 +220,14 @@ inline PolarPosition polar_about(double x, double z, double xc, double zc, doubl
 /// net: |end - start| per component; path: sum of |increments| per component. z increments
 /// use the minimum image when period_z > 0 (grains crossing the periodic boundary).
 struct TravelDistances {
+  /// |end - start| in x and z, m.
+  ///@{
   double net_dx = 0.0, net_dz = 0.0;
+  ///@}
+  /// Sum of |increments| in x and z, m.
+  ///@{
   double path_dx = 0.0, path_dz = 0.0;
+  ///@}
 };
 inline TravelDistances travel_distances(std::span<const double> x, std::span<const double> z,
                                         double period_z = 0.0) {

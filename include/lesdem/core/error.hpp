@@ -25,8 +25,11 @@ class Error : public std::runtime_error {
   /// A free-form error (files, checkpoints) that still names what it is about.
   explicit Error(std::string_view message) : std::runtime_error(std::string(message)) {}
 
+  /// Name of the offending parameter (empty for a free-form error).
   const std::string& parameter() const noexcept { return parameter_; }
+  /// The value given, as text (empty for a free-form error).
   const std::string& value() const noexcept { return value_; }
+  /// The accepted range or set, in words (empty for a free-form error).
   const std::string& accepted() const noexcept { return accepted_; }
 
  private:
@@ -67,8 +70,8 @@ inline void require_non_negative(std::string_view parameter, double value) {
 
 /// Interval bounds: true = closed at that end.
 struct Bounds {
-  bool lower_closed = true;
-  bool upper_closed = true;
+  bool lower_closed = true;  ///< lower end included (`[`); default true
+  bool upper_closed = true;  ///< upper end included (`]`); default true
 };
 
 /// Throws unless value lies in the interval lo..hi with the given closedness.

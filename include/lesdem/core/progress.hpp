@@ -18,18 +18,24 @@ enum class ProgressMode { automatic, terminal, plain, quiet };
 /// Options of a ProgressReporter (outside the class: GCC cannot use a nested class with
 /// member initialisers as a default argument of its enclosing class).
 struct ProgressOptions {
+  /// automatic (default): terminal when `out` is `std::cerr` or `std::cout` on a tty, else plain
   ProgressMode mode = ProgressMode::automatic;
   double terminal_interval_s = 0.25;  ///< refresh period of the in-place line, s
   double plain_interval_s = 10.0;     ///< period of plain lines in logs, s
 };
 
+/// Prints simulated time, steps, steps/s and ETA of a run (in place on a terminal, a line
+/// every `plain_interval_s` in logs, nothing when quiet).
 class ProgressReporter {
  public:
+  /// The options type (ProgressOptions).
   using Options = ProgressOptions;
 
   /// \param out stream written to (usually std::cerr)
+  /// \param t_start simulated start time in s
   /// \param t_end simulated end time in s (> t_start), used for the ETA
   /// \param phase label printed first (e.g. "spin-up", "coupled")
+  /// \param opt mode and refresh periods (ProgressOptions)
   ProgressReporter(std::ostream& out, double t_start, double t_end, std::string phase,
                    Options opt = {})
       : out_(&out), t0_(t_start), t1_(t_end), phase_(std::move(phase)), opt_(opt) {
@@ -40,6 +46,7 @@ class ProgressReporter {
     wall0_ = last_ = wall_seconds();
   }
 
+  /// The mode in use (automatic already resolved to terminal or plain).
   ProgressMode mode() const { return opt_.mode; }
 
   /// Reports at simulated time t after `steps` steps in total. `extra` is appended
@@ -75,6 +82,7 @@ class ProgressReporter {
     return s;
   }
 
+  /// Formats a duration of s seconds as "42s", "3m05s" or "2h07m"; "--" when s < 0.
   static std::string format_eta(double s) {
     if (s < 0) return "--";
     char buf[64];

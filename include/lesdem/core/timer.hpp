@@ -19,15 +19,17 @@ inline double wall_seconds() {
 /// Accumulates wall time per named phase. Phases keep their first-use order.
 class PhaseTimers {
  public:
+  /// Accumulated time of one phase.
   struct Phase {
-    std::string name;
-    double seconds = 0.0;
-    long long calls = 0;
+    std::string name;      ///< phase name (e.g. "pressure")
+    double seconds = 0.0;  ///< total wall time, s
+    long long calls = 0;   ///< number of timed scopes (add() calls)
   };
 
   /// RAII scope: adds its lifetime to a phase.
   class Scope {
    public:
+    /// Starts timing phase `id` of `t`; the destructor adds the elapsed time.
     Scope(PhaseTimers& t, std::size_t id) : t_(&t), id_(id), start_(wall_seconds()) {}
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
@@ -46,18 +48,24 @@ class PhaseTimers {
     phases_.push_back({std::string(name), 0.0, 0});
     return phases_.size() - 1;
   }
+  /// A scope timing the phase `name` (looked up, created on first use).
   Scope scope(std::string_view name) { return Scope(*this, id(name)); }
+  /// A scope timing the phase of index `id` (from id()).
   Scope scope(std::size_t id) { return Scope(*this, id); }
+  /// Adds `seconds` (s) and one call to the phase of index `id`.
   void add(std::size_t id, double seconds) {
     phases_[id].seconds += seconds;
     ++phases_[id].calls;
   }
+  /// Total wall time of phase `name` in s (0 if it never ran).
   double seconds(std::string_view name) const {
     for (const auto& p : phases_)
       if (p.name == name) return p.seconds;
     return 0.0;
   }
+  /// All phases, in first-use order.
   const std::vector<Phase>& phases() const { return phases_; }
+  /// Zeroes every phase's time and calls (keeps the phases and their indices).
   void reset() {
     for (auto& p : phases_) p.seconds = 0.0, p.calls = 0;
   }

@@ -121,12 +121,14 @@ class CheckpointWriter {
     append_record(name, detail::checkpoint_array_type<std::remove_const_t<T>>(), values.size(),
                   values.data(), values.size_bytes());
   }
+  /// Array record from a vector (same element types as the span overload).
   template <class T>
   void put(std::string_view name, const std::vector<T>& values) {
     put(name, std::span<const T>(values));
   }
   /// Scalar records: double, or any integer (signed -> int64, unsigned -> uint64).
   void put(std::string_view name, double v) { put_scalar(name, v); }
+  /// Integer scalar record: signed -> int64, unsigned -> uint64 (bool is rejected).
   template <std::integral I>
     requires(!std::is_same_v<I, bool>)
   void put(std::string_view name, I v) {
@@ -137,9 +139,12 @@ class CheckpointWriter {
   void put(std::string_view name, std::string_view s) {
     append_record(name, CheckpointType::string, s.size(), s.data(), s.size());
   }
+  /// String record from a std::string.
   void put(std::string_view name, const std::string& s) { put(name, std::string_view(s)); }
+  /// String record from a NUL-terminated string.
   void put(std::string_view name, const char* s) { put(name, std::string_view(s)); }
 
+  /// Number of records put so far.
   std::size_t records() const { return records_; }
   /// Size of the file write() produces, bytes.
   std::size_t bytes() const {
@@ -207,13 +212,14 @@ class CheckpointReader {
  public:
   /// One record's directory entry.
   struct Entry {
-    std::string name;
-    CheckpointType type;
-    std::uint64_t count;
+    std::string name;       ///< record name
+    CheckpointType type;    ///< element type of the payload
+    std::uint64_t count;    ///< number of elements (1 for a scalar, bytes for a string)
     std::size_t offset;  ///< payload offset in the file, bytes
-    std::uint64_t bytes;
+    std::uint64_t bytes;    ///< payload size, bytes
   };
 
+  /// Reads and verifies the file at `path`; throws lesdem::Error if it is missing or corrupt.
   explicit CheckpointReader(const std::filesystem::path& path) : path_(path.string()) {
     std::ifstream is(path, std::ios::binary);
     if (!is) fail("cannot be opened", "an existing, readable checkpoint file");
@@ -227,9 +233,13 @@ class CheckpointReader {
     parse();
   }
 
+  /// Path of the file read.
   const std::string& path() const { return path_; }
+  /// Format version stored in the file header.
   std::uint32_t version() const { return version_; }
+  /// Every record, in file order.
   const std::vector<Entry>& entries() const { return entries_; }
+  /// True when a record `name` exists.
   bool contains(std::string_view name) const { return find(name) != nullptr; }
 
   /// Entry of a record; throws lesdem::Error (listing the records present) when missing.
@@ -262,9 +272,13 @@ class CheckpointReader {
                   std::to_string(out.size()) + " elements (the size of the state being restored)");
     if (e.bytes) std::memcpy(out.data(), data_.data() + e.offset, e.bytes);
   }
+  /// Double scalar record; throws lesdem::Error when missing or of another type.
   double get_double(std::string_view name) const { return scalar<double>(name); }
+  /// int64 scalar record; throws lesdem::Error when missing or of another type.
   std::int64_t get_int64(std::string_view name) const { return scalar<std::int64_t>(name); }
+  /// uint64 scalar record; throws lesdem::Error when missing or of another type.
   std::uint64_t get_uint64(std::string_view name) const { return scalar<std::uint64_t>(name); }
+  /// String record; throws lesdem::Error when missing or of another type.
   std::string get_string(std::string_view name) const {
     const Entry& e = typed(name, CheckpointType::string);
     return std::string(reinterpret_cast<const char*>(data_.data() + e.offset), e.bytes);

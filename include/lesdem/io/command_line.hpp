@@ -15,9 +15,12 @@
 
 namespace lesdem::io {
 
+/// The shared example command line: `--preset NAME --out DIR --threads N --set key=value
+/// --resume DIR --quiet --help`, with typed getters for the --set values and check_all_used().
 class CommandLine {
  public:
-  /// Parses argv. Throws lesdem::Error on a malformed option.
+  /// Parses argv; `default_preset` and `default_out` apply when --preset / --out are absent.
+  /// Throws lesdem::Error on a malformed option.
   CommandLine(int argc, const char* const* argv, std::string default_preset,
               std::string default_out) : preset_(std::move(default_preset)), out_(std::move(default_out)) {
     program_ = argc > 0 ? argv[0] : "lesdem";
@@ -49,12 +52,18 @@ class CommandLine {
     }
   }
 
+  /// argv[0] ("lesdem" when argc is 0).
   const std::string& program() const { return program_; }
+  /// --preset NAME, or the default preset.
   const std::string& preset() const { return preset_; }
+  /// --out DIR, or the default output folder.
   const std::string& out() const { return out_; }
+  /// --resume DIR (empty when not given).
   const std::string& resume() const { return resume_; }
   int threads() const { return threads_; }  ///< 0 = not given
+  /// True with --quiet.
   bool quiet() const { return quiet_; }
+  /// True with --help or -h.
   bool help() const { return help_; }
 
   /// Typed lookup of a --set value, or fallback when absent. Throws on unparsable text.
@@ -67,6 +76,7 @@ class CommandLine {
     if (end == it->second.c_str() || *end != '\0') throw Error(key, it->second, "a number");
     return v;
   }
+  /// Integer lookup of a --set value, or fallback when absent. Throws on non-integer text.
   long long get_int(const std::string& key, long long fallback) const {
     used_.insert(key);
     auto it = sets_.find(key);
@@ -76,6 +86,7 @@ class CommandLine {
     if (end == it->second.c_str() || *end != '\0') throw Error(key, it->second, "an integer");
     return v;
   }
+  /// Text of a --set value, or fallback when absent.
   std::string get_string(const std::string& key, const std::string& fallback) const {
     used_.insert(key);
     auto it = sets_.find(key);
@@ -90,6 +101,7 @@ class CommandLine {
         throw Error("--set key", kv.first, "one of: " + known);
       }
   }
+  /// Every --set key=value given, sorted by key.
   const std::map<std::string, std::string>& sets() const { return sets_; }
 
   /// The standard --help text; `presets` lists names with one-line descriptions.

@@ -33,23 +33,35 @@ static_assert(std::endian::native == std::endian::little,
 /// Value types: double (Float64), int64 (Int64), uint64 (UInt64), int32 (Int32), uint8 (UInt8).
 class VtkArray {
  public:
+  /// A Float64 array; `components` per tuple in [1, 9] (1 scalar, 3 vector).
   VtkArray(std::string name, std::span<const double> v, int components = 1)
       : VtkArray(std::move(name), "Float64", v.data(), v.size(), v.size_bytes(), components) {}
+  /// An Int64 array; `components` per tuple in [1, 9].
   VtkArray(std::string name, std::span<const std::int64_t> v, int components = 1)
       : VtkArray(std::move(name), "Int64", v.data(), v.size(), v.size_bytes(), components) {}
+  /// A UInt64 array; `components` per tuple in [1, 9].
   VtkArray(std::string name, std::span<const std::uint64_t> v, int components = 1)
       : VtkArray(std::move(name), "UInt64", v.data(), v.size(), v.size_bytes(), components) {}
+  /// An Int32 array; `components` per tuple in [1, 9].
   VtkArray(std::string name, std::span<const std::int32_t> v, int components = 1)
       : VtkArray(std::move(name), "Int32", v.data(), v.size(), v.size_bytes(), components) {}
+  /// A UInt8 array; `components` per tuple in [1, 9].
   VtkArray(std::string name, std::span<const std::uint8_t> v, int components = 1)
       : VtkArray(std::move(name), "UInt8", v.data(), v.size(), v.size_bytes(), components) {}
 
+  /// Array name shown in ParaView.
   const std::string& name() const { return name_; }
+  /// VTK type name ("Float64", "Int64", "UInt64", "Int32" or "UInt8").
   const char* vtk_type() const { return type_; }
+  /// Components per tuple.
   int components() const { return components_; }
+  /// Number of values (tuples x components).
   std::size_t values() const { return values_; }
+  /// Number of tuples (points or cells covered).
   std::size_t tuples() const { return values_ / static_cast<std::size_t>(components_); }
+  /// The viewed values (not owned).
   const void* data() const { return data_; }
+  /// Size of the values, bytes.
   std::size_t bytes() const { return bytes_; }
 
  private:
@@ -226,9 +238,9 @@ inline void write_vtp(const std::filesystem::path& path, std::span<const double>
 
 /// Geometry of a .vti image: points per axis (>= 1; 1 = flat axis), origin and spacing, m.
 struct VtkImage {
-  std::size_t points[3] = {1, 1, 1};
-  double origin[3] = {0.0, 0.0, 0.0};
-  double spacing[3] = {1.0, 1.0, 1.0};
+  std::size_t points[3] = {1, 1, 1};        ///< points along x, y, z (>= 1); default 1
+  double origin[3] = {0.0, 0.0, 0.0};       ///< position of the first point, m
+  double spacing[3] = {1.0, 1.0, 1.0};      ///< point spacing along x, y, z, m (> 0)
 };
 
 /// Writes a .vti image (regular grid). A bed height map h(x, z) is a flat-in-y image:
@@ -261,12 +273,14 @@ inline void write_vti(const std::filesystem::path& path, const VtkImage& g,
 /// can open it while a run is going and a crash never corrupts it.
 class PvdCollection {
  public:
+  /// One data set of the collection.
   struct Entry {
-    double time;
-    int part;
+    double time;  ///< simulated time, s
+    int part;     ///< part index (several files per time step)
     std::string file;  ///< relative to the .pvd's folder
   };
 
+  /// An empty collection to be written at `path` (nothing is written until add()).
   explicit PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
 
   /// For restarts: loads the entries of an existing .pvd written by this class and keeps
@@ -298,9 +312,12 @@ class PvdCollection {
     write();
   }
 
+  /// The data sets, in add() order.
   const std::vector<Entry>& entries() const { return entries_; }
+  /// Path of the .pvd file.
   const std::filesystem::path& path() const { return path_; }
 
+  /// Rewrites the .pvd atomically from entries().
   void write() const {
     std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n <Collection>\n";
     for (const auto& e : entries_)
