@@ -38,6 +38,7 @@ namespace lesdem::fluid {
 struct FluidProperties {
   double density = 1000.0;  ///< rho_f, kg/m^3, > 0
   double viscosity = 1e-6;  ///< kinematic viscosity nu, m^2/s, > 0
+  /// Throws lesdem::Error unless density and viscosity are > 0 and finite.
   void validate() const {
     require_positive("FluidProperties.density", density);
     require_positive("FluidProperties.viscosity", viscosity);
@@ -46,6 +47,7 @@ struct FluidProperties {
 
 /// The null momentum source: step(dt) == step(dt, NoSource{}).
 struct NoSource {
+  /// Does nothing (the source interface: apply(fluid, dt)).
   void apply(auto&, double) const {}
 };
 
@@ -70,12 +72,14 @@ class ChannelFlow {
                 "lesdem::fluid::ChannelFlow<..., TimeScheme>: TimeScheme must model TimeScheme (see fluid/time/low_storage_rk3.hpp)");
 
  public:
-  using grid_type = Grid;
-  using sgs_type = Sgs;
-  using forcing_type = Forcing;
-  using time_scheme_type = TimeScheme;
-  static constexpr bool has_nu_t = Sgs::has_viscosity;
+  using grid_type = Grid;                ///< the ChannelGrid
+  using sgs_type = Sgs;                  ///< the subgrid model
+  using forcing_type = Forcing;          ///< the mean flow forcing
+  using time_scheme_type = TimeScheme;   ///< the time scheme
+  static constexpr bool has_nu_t = Sgs::has_viscosity;  ///< an eddy-viscosity field is stored
+  /// Wall-normal diffusion is implicit (CrankNicolsonWallNormal).
   static constexpr bool implicit_y = TimeScheme::diffusion_type::implicit_wall_normal;
+  /// Field when has_nu_t, else an empty placeholder.
   using nu_t_storage = std::conditional_t<has_nu_t, Field, detail::NoField>;
 
   /// Validates every parameter (lesdem::Error on bad input). The flow starts at rest.
@@ -93,25 +97,25 @@ class ChannelFlow {
     else if (forcing_.bulk_velocity != 0.0) target_ub_ = forcing_.bulk_velocity, target_set_ = true;
   }
 
-  const Grid& grid() const { return grid_; }
-  const Metrics& metrics() const { return m_; }
-  const FluidProperties& properties() const { return props_; }
-  const Sgs& sgs() const { return sgs_; }
-  const Forcing& forcing() const { return forcing_; }
-  double time() const { return time_; }
-  long long steps() const { return steps_; }
+  const Grid& grid() const { return grid_; }                     ///< the grid
+  const Metrics& metrics() const { return m_; }                   ///< the grid metrics
+  const FluidProperties& properties() const { return props_; }    ///< density and viscosity
+  const Sgs& sgs() const { return sgs_; }                         ///< the subgrid model
+  const Forcing& forcing() const { return forcing_; }             ///< the forcing policy
+  double time() const { return time_; }                           ///< simulated time, s
+  long long steps() const { return steps_; }                      ///< steps taken
 
   /// Staggered velocity components and kinematic pressure (m^2/s^2), ghosts included,
   /// access f(i, j, k); index conventions in field.hpp. After modifying u, v, w directly,
   /// call refresh() (ghosts, nu_t) before the next step or query.
   Field& u() { return u_; }
-  Field& v() { return v_; }
-  Field& w() { return w_; }
-  Field& p() { return p_; }
-  const Field& u() const { return u_; }
-  const Field& v() const { return v_; }
-  const Field& w() const { return w_; }
-  const Field& p() const { return p_; }
+  Field& v() { return v_; }              ///< wall-normal velocity (face_y), m/s
+  Field& w() { return w_; }              ///< spanwise velocity (face_z), m/s
+  Field& p() { return p_; }              ///< kinematic pressure (centre), m^2/s^2
+  const Field& u() const { return u_; }  ///< streamwise velocity (face_x), m/s
+  const Field& v() const { return v_; }  ///< wall-normal velocity (face_y), m/s
+  const Field& w() const { return w_; }  ///< spanwise velocity (face_z), m/s
+  const Field& p() const { return p_; }  ///< kinematic pressure (centre), m^2/s^2
   /// Eddy viscosity at cell centres (only when Sgs has one).
   const Field& nu_t() const requires has_nu_t { return nut_; }
 
@@ -194,7 +198,7 @@ class ChannelFlow {
   }
   /// The advective and viscous limits found by the last stable_dt call, s.
   double last_advective_dt() const { return last_dt_adv_; }
-  double last_viscous_dt() const { return last_dt_vis_; }
+  double last_viscous_dt() const { return last_dt_vis_; }  ///< viscous limit, s (see above)
 
   /// One RK3 step of dt seconds (> 0).
   void step(double dt) {
@@ -392,8 +396,8 @@ class ChannelFlow {
     if (!ready_) refresh();
     stats_.sample(m_, u_, v_, w_);
   }
-  const Statistics& statistics() const { return stats_; }
-  Statistics& statistics() { return stats_; }
+  const Statistics& statistics() const { return stats_; }  ///< the running averages
+  Statistics& statistics() { return stats_; }              ///< the running averages (reset, restore)
   /// Averaged profiles in SI units (lower half), with tau_w, u_tau, Re_tau.
   Statistics::Profile profile() const { return stats_.profile(m_, props_.viscosity); }
 
@@ -410,7 +414,7 @@ class ChannelFlow {
 
   /// Wall time per phase (rhs, update, pressure, sgs).
   const PhaseTimers& timers() const { return timers_; }
-  PhaseTimers& timers() { return timers_; }
+  PhaseTimers& timers() { return timers_; }  ///< wall time per phase (writable: reset)
 
   /// Writes the fluid state atomically (io::CheckpointWriter); a run restored with
   /// load_checkpoint continues bit-identically for the same thread count.

@@ -33,28 +33,32 @@ class Field {
 
   Field() = default;
   /// \param nx, ny, nz grid cells; the field's own y extent follows from the staggering
+  /// \param s where the values live (all zero, ghosts included)
   Field(int nx, int ny, int nz, Staggering s)
       : nx_(nx), ny_(s == Staggering::face_y ? ny + 1 : ny), nz_(nz), stag_(s),
         sj_(nx + 2), sk_(static_cast<std::ptrdiff_t>(nx + 2) * (ny + 3)),
         data_(static_cast<std::size_t>(sk_ * (nz + 2)), 0.0) {}
 
-  int nx() const { return nx_; }
+  int nx() const { return nx_; }  ///< interior points in x
   int ny() const { return ny_; }  ///< points in y (ny + 1 for face_y)
-  int nz() const { return nz_; }
-  Staggering staggering() const { return stag_; }
-  std::ptrdiff_t stride_j() const { return sj_; }
-  std::ptrdiff_t stride_k() const { return sk_; }
+  int nz() const { return nz_; }  ///< interior points in z
+  Staggering staggering() const { return stag_; }  ///< where the values live
+  std::ptrdiff_t stride_j() const { return sj_; }  ///< offset between j and j + 1, nx + 2
+  std::ptrdiff_t stride_k() const { return sk_; }  ///< offset between k and k + 1, (nx + 2)(ny + 3)
 
   /// Offset of (i, j, k), ghosts included (-1 <= i <= nx, ...).
   std::ptrdiff_t index(int i, int j, int k) const { return (i + 1) + (j + 1) * sj_ + (k + 1) * sk_; }
+  /// Value at (i, j, k), ghosts included.
   double& operator()(int i, int j, int k) { return data_[static_cast<std::size_t>(index(i, j, k))]; }
+  /// Value at (i, j, k), ghosts included.
   double operator()(int i, int j, int k) const { return data_[static_cast<std::size_t>(index(i, j, k))]; }
 
-  double* data() { return data_.data(); }
-  const double* data() const { return data_.data(); }
+  double* data() { return data_.data(); }              ///< first value (ghost corner); offsets from index()
+  const double* data() const { return data_.data(); }  ///< first value (ghost corner); offsets from index()
   std::size_t size() const { return data_.size(); }  ///< with ghosts
-  std::span<double> span() { return data_; }
-  std::span<const double> span() const { return data_; }
+  std::span<double> span() { return data_; }              ///< all values, ghosts included
+  std::span<const double> span() const { return data_; }  ///< all values, ghosts included
+  /// Sets every value, ghosts included, to v.
   void fill(double v) { std::fill(data_.begin(), data_.end(), v); }
 
  private:

@@ -62,8 +62,8 @@ inline void subtract_gradient(const Metrics& m, Field& u, Field& v, Field& w, co
 
 /// Which terms momentum_rhs computes.
 struct RhsTerms {
-  bool advection = true;
-  bool diffusion = true;
+  bool advection = true;              ///< skew-symmetric advection; default true
+  bool diffusion = true;              ///< viscous (and SGS) diffusion; default true
   bool wall_normal_diffusion = true;  ///< false: d/dy(nu d u_i/dy) left to an implicit solve
   int j_end = -1;                     ///< compute rows j < j_end only (-1: all); the coupling's near-bed fields
 };

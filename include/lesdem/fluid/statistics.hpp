@@ -22,15 +22,20 @@ class Statistics {
 
   /// Mean profiles on the lower half, y in m, velocities in m/s, stresses in m^2/s^2.
   struct Profile {
-    std::vector<double> y, u, v, w, uu, vv, ww, uv, k;  ///< per row j < ny/2 (cell centres)
+    /// Per row j < ny/2 (cell centres): y (m), mean u v w (m/s), Reynolds stresses uu vv ww uv
+    /// and k (m^2/s^2).
+    ///@{
+    std::vector<double> y, u, v, w, uu, vv, ww, uv, k;
+    ///@}
     double tau_w = 0;   ///< mean kinematic wall shear stress, m^2/s^2
     double u_tau = 0;   ///< friction velocity sqrt(tau_w), m/s
     double re_tau = 0;  ///< u_tau delta / nu
     double u_bulk = 0;  ///< bulk velocity of the mean profile, m/s
-    long long samples = 0;
+    long long samples = 0;  ///< samples averaged
   };
 
   Statistics() = default;
+  /// Empty averages for a grid of ny rows.
   explicit Statistics(int ny) : ny_(ny), sums_(static_cast<std::size_t>(nq) * ny, 0.0) {}
 
   /// Adds one sample of the current field (ghosts valid).
@@ -60,15 +65,16 @@ class Statistics {
     ++samples_;
   }
 
-  long long samples() const { return samples_; }
+  long long samples() const { return samples_; }  ///< samples taken since reset()
+  /// Clears the sums and the sample count.
   void reset() {
     std::fill(sums_.begin(), sums_.end(), 0.0);
     samples_ = 0;
   }
   /// Raw sums (for checkpoints): nq values per row, row-major.
   std::vector<double>& sums() { return sums_; }
-  const std::vector<double>& sums() const { return sums_; }
-  void set_samples(long long n) { samples_ = n; }
+  const std::vector<double>& sums() const { return sums_; }  ///< raw sums, read-only
+  void set_samples(long long n) { samples_ = n; }  ///< sets the sample count (checkpoint restore)
 
   /// Averages folded onto the lower half (upper rows mirrored; v and uv change sign).
   Profile profile(const Metrics& m, double nu) const {

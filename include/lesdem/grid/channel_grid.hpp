@@ -30,11 +30,12 @@ class ChannelGrid {
                 "(see lesdem/grid/stretching/grid_stretching.hpp)");
 
  public:
-  using stretching_type = Stretching;
+  using stretching_type = Stretching;  ///< the wall-normal stretching policy
 
   /// \param lx, ly, lz domain lengths in m (> 0); ly = 2 delta, the wall distance
   /// \param nx, nz cells in the periodic directions (>= 1)
   /// \param ny cells between the walls (>= 4)
+  /// \param s wall-normal stretching (default-constructed by default)
   ChannelGrid(double lx, double ly, double lz, int nx, int ny, int nz, Stretching s = {})
       : lx_(lx), ly_(ly), lz_(lz), nx_(nx), ny_(ny), nz_(nz), stretching_(s) {
     require_positive("ChannelGrid.lx", lx);
@@ -63,12 +64,12 @@ class ChannelGrid {
   double ly() const { return ly_; }  ///< wall distance 2 delta, m
   double lz() const { return lz_; }  ///< spanwise length, m
   double half_height() const { return 0.5 * ly_; }  ///< delta, m
-  int nx() const { return nx_; }
-  int ny() const { return ny_; }
-  int nz() const { return nz_; }
-  long long cells() const { return static_cast<long long>(nx_) * ny_ * nz_; }
-  double dx() const { return lx_ / nx_; }
-  double dz() const { return lz_ / nz_; }
+  int nx() const { return nx_; }  ///< streamwise cells
+  int ny() const { return ny_; }  ///< wall-normal cells
+  int nz() const { return nz_; }  ///< spanwise cells
+  long long cells() const { return static_cast<long long>(nx_) * ny_ * nz_; }  ///< nx ny nz
+  double dx() const { return lx_ / nx_; }  ///< streamwise cell size, m
+  double dz() const { return lz_ / nz_; }  ///< spanwise cell size, m
   /// Face coordinate, j = 0..ny; yf(0) = 0, yf(ny) = ly.
   double yf(int j) const { return yf_[static_cast<std::size_t>(j)]; }
   /// Cell-centre coordinate, j = 0..ny-1.
@@ -87,9 +88,9 @@ class ChannelGrid {
     const auto it = std::upper_bound(yf_.begin(), yf_.end(), y);
     return std::clamp(static_cast<int>(it - yf_.begin()) - 1, 0, ny_ - 1);
   }
-  const std::vector<double>& y_faces() const { return yf_; }
-  const std::vector<double>& y_centres() const { return yc_; }
-  const Stretching& stretching() const { return stretching_; }
+  const std::vector<double>& y_faces() const { return yf_; }    ///< all yf(j), j = 0..ny, m
+  const std::vector<double>& y_centres() const { return yc_; }  ///< all yc(j), j = 0..ny-1, m
+  const Stretching& stretching() const { return stretching_; }  ///< the stretching policy
 
  private:
   double lx_, ly_, lz_;

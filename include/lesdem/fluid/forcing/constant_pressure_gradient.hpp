@@ -12,8 +12,9 @@ namespace lesdem::fluid::forcing {
 /// Uniform driving acceleration.
 struct ConstantPressureGradient {
   using category = flow_forcing_tag;
-  static constexpr bool holds_flow_rate = false;
+  static constexpr bool holds_flow_rate = false;  ///< the driving force is held, not the flow rate
   double acceleration = 0.0;  ///< f_drive in m/s^2 (finite); default 0
+  /// Throws lesdem::Error unless acceleration is finite.
   void validate() const {
     if (!std::isfinite(acceleration))
       throw Error("ConstantPressureGradient.acceleration", "non-finite", "a finite acceleration, m/s^2");

@@ -15,8 +15,10 @@ namespace lesdem::fluid::poisson {
 struct EigenFft {
   using category = fft_backend_tag;
 
+  /// Transforms of one plane size; per-thread scratch.
   class Plan {
    public:
+    /// Plans nx x nz real transforms with scratch for max_threads threads (>= 1).
     Plan(int nx, int nz, int max_threads, const EigenFft&)
         : nx_(nx), nz_(nz), nh_(nx / 2 + 1), per_(static_cast<std::size_t>(max_threads < 1 ? 1 : max_threads)) {
       for (auto& s : per_) {
@@ -27,6 +29,8 @@ struct EigenFft {
         s.row.resize(static_cast<std::size_t>(nh_));
       }
     }
+    /// Forward r2c transform of the nx x nz plane `in` (x fastest) into (nx/2 + 1) x nz
+    /// coefficients `out`, by thread t (unscaled).
     void forward(int t, const double* in, std::complex<double>* out) {
       auto& s = per_[static_cast<std::size_t>(t)];
       for (int k = 0; k < nz_; ++k) s.fft.fwd(out + k * nh_, in + k * nx_, nx_);
@@ -37,6 +41,8 @@ struct EigenFft {
           for (int k = 0; k < nz_; ++k) out[k * nh_ + m] = s.col2[k];
         }
     }
+    /// Inverse c2r transform of `in` (overwritten) into `out`, by thread t (unscaled: the
+    /// round trip multiplies by nx nz).
     void backward(int t, std::complex<double>* in, double* out) {
       auto& s = per_[static_cast<std::size_t>(t)];
       if (nz_ > 1)

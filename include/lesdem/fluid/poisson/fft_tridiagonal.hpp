@@ -36,7 +36,7 @@ class FftTridiagonal {
   static_assert(FftBackend<Fft>, "lesdem::fluid::poisson::FftTridiagonal<Fft>: Fft must model FftBackend");
 
  public:
-  using backend_type = Fft;
+  using backend_type = Fft;  ///< the FFT backend
 
   /// Factorises once for the grid (any ChannelGrid).
   template <class Grid>
@@ -91,6 +91,7 @@ class FftTridiagonal {
   }
 
   // The three parts of solve(), public for benchmarks (the FFT share of a solve).
+  /// Step 1 of solve(): plane FFTs of every row of phi into the spectral buffer.
   void forward(const Field& phi) {
     fluid::detail::blocks("lesdem::fluid::poisson::fft_forward", ny_, work(), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       double* pl = plane_.data() + static_cast<std::ptrdiff_t>(t) * nx_ * nz_;
@@ -104,6 +105,7 @@ class FftTridiagonal {
       }
     });
   }
+  /// Step 2 of solve(): one tridiagonal solve in y per wavenumber (mean mode pinned).
   void tridiagonal() {
     const double sc = scale_;
     fluid::detail::blocks("lesdem::fluid::poisson::thomas", np_, work(), [&](int, std::ptrdiff_t b, std::ptrdiff_t e) {
@@ -137,6 +139,7 @@ class FftTridiagonal {
       }
     });
   }
+  /// Step 3 of solve(): inverse plane FFTs from the spectral buffer into phi.
   void backward(Field& phi) {
     fluid::detail::blocks("lesdem::fluid::poisson::fft_backward", ny_, work(), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       double* pl = plane_.data() + static_cast<std::ptrdiff_t>(t) * nx_ * nz_;

@@ -29,8 +29,10 @@ struct Fftw {
   /// true: FFTW_MEASURE (slower planning, faster transforms); false: FFTW_ESTIMATE.
   bool measure = true;
 
+  /// FFTW plans of one plane size (FFTW_UNALIGNED; planning is serialised by a mutex).
   class Plan {
    public:
+    /// Plans nx x nz r2c and c2r transforms; throws lesdem::Error if FFTW cannot.
     Plan(int nx, int nz, int /*max_threads*/, const Fftw& cfg) {
       const unsigned flags = (cfg.measure ? FFTW_MEASURE : FFTW_ESTIMATE) | FFTW_UNALIGNED;
       const std::size_t nr = static_cast<std::size_t>(nx) * nz, nc = static_cast<std::size_t>(nx / 2 + 1) * nz;
@@ -50,9 +52,13 @@ struct Fftw {
       if (fwd_) fftw_destroy_plan(fwd_);
       if (bwd_) fftw_destroy_plan(bwd_);
     }
+    /// Forward r2c transform of the nx x nz plane `in` (x fastest) into (nx/2 + 1) x nz
+    /// coefficients `out` (unscaled; any thread).
     void forward(int, const double* in, std::complex<double>* out) {
       fftw_execute_dft_r2c(fwd_, const_cast<double*>(in), reinterpret_cast<fftw_complex*>(out));
     }
+    /// Inverse c2r transform of `in` (destroyed) into `out` (unscaled: the round trip
+    /// multiplies by nx nz).
     void backward(int, std::complex<double>* in, double* out) {
       fftw_execute_dft_c2r(bwd_, reinterpret_cast<fftw_complex*>(in), out);
     }

@@ -9,10 +9,10 @@ namespace lesdem::fluid::sgs {
 /// The null SGS model: nu_t = 0, never evaluated.
 struct None {
   using category = subgrid_model_tag;
-  static constexpr bool has_viscosity = false;
-  static constexpr bool needs_u_tau = false;
-  double nu_t(const VelocityGradient&, const SgsCell&) const { return 0.0; }
-  void validate() const {}
+  static constexpr bool has_viscosity = false;  ///< no nu_t field, no work
+  static constexpr bool needs_u_tau = false;    ///< u_tau not needed
+  double nu_t(const VelocityGradient&, const SgsCell&) const { return 0.0; }  ///< 0, m^2/s
+  void validate() const {}  ///< nothing to check
 };
 static_assert(SubgridModel<None>);
 static_assert(std::is_empty_v<None>);

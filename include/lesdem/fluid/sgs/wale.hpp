@@ -13,11 +13,14 @@ namespace lesdem::fluid::sgs {
 /// WALE model.
 struct Wale {
   using category = subgrid_model_tag;
-  static constexpr bool has_viscosity = true;
-  static constexpr bool needs_u_tau = false;
+  static constexpr bool has_viscosity = true;  ///< stores nu_t
+  static constexpr bool needs_u_tau = false;   ///< no wall damping needed
   double cw = 0.325;  ///< WALE constant, in (0, 1]; default 0.325 (OpenFOAM's)
 
+  /// Throws lesdem::Error unless cw in (0, 1].
   void validate() const { require_in_range("Wale.cw", cw, 0.0, 1.0, {false, true}); }
+  /// WALE eddy viscosity (cw Delta)^2 (Sd:Sd)^(3/2) / ((S:S)^(5/2) + (Sd:Sd)^(5/4)), m^2/s
+  /// (0 where the denominator vanishes).
   double nu_t(const VelocityGradient& g, const SgsCell& c) const {
     double g2[3][3];
     for (int i = 0; i < 3; ++i)

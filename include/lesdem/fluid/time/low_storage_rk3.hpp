@@ -17,7 +17,7 @@ struct diffusion_treatment_tag {};
 /// All viscous terms explicit (RK3); viscous time-step limit applies to all directions.
 struct ExplicitDiffusion {
   using category = diffusion_treatment_tag;
-  static constexpr bool implicit_wall_normal = false;
+  static constexpr bool implicit_wall_normal = false;  ///< all diffusion explicit
 };
 
 /// Wall-normal viscous term d/dy(nu_eff d u_i/dy) implicit (Crank-Nicolson per substage,
@@ -25,7 +25,7 @@ struct ExplicitDiffusion {
 /// limit of the thin wall cells, so dt follows the CFL number alone.
 struct CrankNicolsonWallNormal {
   using category = diffusion_treatment_tag;
-  static constexpr bool implicit_wall_normal = true;
+  static constexpr bool implicit_wall_normal = true;  ///< d/dy diffusion implicit
 };
 
 /// A diffusion treatment.
@@ -39,9 +39,11 @@ template <class Diffusion = ExplicitDiffusion>
 struct LowStorageRK3 {
   static_assert(DiffusionTreatment<Diffusion>, "lesdem::fluid::time::LowStorageRK3<Diffusion>: Diffusion must model DiffusionTreatment");
   using category = time_scheme_tag;
-  using diffusion_type = Diffusion;
-  static constexpr int stages = 3;
+  using diffusion_type = Diffusion;  ///< the wall-normal diffusion treatment
+  static constexpr int stages = 3;   ///< substages per step
+  /// Weights of the current right-hand side per substage.
   static constexpr std::array<double, 3> gamma{8.0 / 15.0, 5.0 / 12.0, 3.0 / 4.0};
+  /// Weights of the previous substage's right-hand side per substage.
   static constexpr std::array<double, 3> zeta{0.0, -17.0 / 60.0, -5.0 / 12.0};
   static constexpr std::array<double, 3> c{8.0 / 15.0, 2.0 / 3.0, 1.0};  ///< substage end times / dt
 };

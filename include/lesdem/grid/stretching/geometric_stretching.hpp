@@ -32,6 +32,8 @@ struct GeometricStretching {
     return 0.5 * (lo + hi);
   }
 
+  /// The ny + 1 wall-normal face positions y_0 = 0 < ... < y_ny = ly, m. Throws lesdem::Error
+  /// for an odd ny or a first_cell that does not fit.
   std::vector<double> faces(int ny, double ly) const {
     if (ny % 2 != 0) throw Error("GeometricStretching ny", std::to_string(ny), "an even number (two graded halves)");
     const int n = ny / 2;

@@ -16,6 +16,7 @@ struct TanhStretching {
   /// Clustering strength, dimensionless, in (0, 10]; larger = finer at the walls. Default 2.
   double beta = 2.0;
 
+  /// The ny + 1 wall-normal face positions y_0 = 0 < ... < y_ny = ly, m.
   std::vector<double> faces(int ny, double ly) const {
     require_in_range("TanhStretching.beta", beta, 0.0, 10.0, {false, true});
     std::vector<double> f(static_cast<std::size_t>(ny) + 1);

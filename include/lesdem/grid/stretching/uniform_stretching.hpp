@@ -10,6 +10,7 @@ namespace lesdem::grid {
 /// Equal cells, dy = ly / ny.
 struct UniformStretching {
   using category = grid_stretching_tag;
+  /// The ny + 1 wall-normal face positions y_0 = 0 < ... < y_ny = ly, m.
   std::vector<double> faces(int ny, double ly) const {
     std::vector<double> f(static_cast<std::size_t>(ny) + 1);
     for (int j = 0; j <= ny; ++j) f[static_cast<std::size_t>(j)] = ly * j / ny;
