@@ -32,7 +32,11 @@ namespace lesdem::coupling {
 /// Per-face momentum source handed to the fluid's step: u += dt_sub * a on every face,
 /// so the fluid receives a * rho_f * V_face * dt over a whole step.
 struct FaceSource {
-  fluid::Field ax, ay, az;  ///< m/s^2 on u-, v-, w-faces
+  /// Accelerations on the u-, v- and w-faces, m/s^2.
+  ///@{
+  fluid::Field ax, ay, az;
+  ///@}
+  /// Adds dt_sub * a to the fluid's u, v, w (ghosts included).
   template <class Fluid>
   void apply(Fluid& f, double dt_sub) const {
     auto add = [dt_sub](fluid::Field& u, const fluid::Field& a) {
@@ -45,6 +49,12 @@ struct FaceSource {
   }
 };
 
+/// The exchange between a fluid and a grain system over one coupling interval: samples the
+/// fluid at the grains, evaluates the forces, gives the DEM step its External hook, and
+/// (two-way) spreads the returned momentum into a FaceSource.
+/// \tparam Policy a coupling policy (OneWay<...> or TwoWay<...>)
+/// \tparam Fluid the fluid solver (a fluid::ChannelFlow<...>)
+/// \tparam Grains the grain system (a dem::System<...>)
 template <class Policy, class Fluid, class Grains>
 class Coupler {
   using Forces = typename Policy::forces_type;
@@ -55,6 +65,8 @@ class Coupler {
   static constexpr bool need_eps = two_way || Forces::template needs<field::VoidFraction>;
 
  public:
+  /// Validates the policy (lesdem::Error on a bad parameter) and sizes the fields for the
+  /// fluid's grid; `grains` gives gravity.
   Coupler(const Policy& policy, const Fluid& fluid, const Grains& grains)
       : policy_(policy), grid_(fluid.grid()), sampler_(fluid.grid(), grains.gravity()), cells_(fluid.grid()) {
     require_in_range("coupling.min_void_fraction", policy.min_void_fraction, 0.0, 1.0, {false, false});
@@ -134,24 +146,27 @@ class Coupler {
 
   /// The External hook the DEM step calls (dem/external.hpp).
   struct External {
-    Coupler* c;
-    static constexpr bool has_force = true;
-    static constexpr bool has_drag = Coupler::has_drag;
-    static constexpr bool has_added_mass = Coupler::has_added_mass;
-    Vec3 force(std::size_t i) const { return c->g_[i].force; }
+    Coupler* c;  ///< the coupler it reads and writes
+    static constexpr bool has_force = true;  ///< explicit fluid forces
+    static constexpr bool has_drag = Coupler::has_drag;  ///< a Drag<...> is in the force list
+    static constexpr bool has_added_mass = Coupler::has_added_mass;  ///< AddedMass is in the list
+    Vec3 force(std::size_t i) const { return c->g_[i].force; }  ///< explicit force on grain i, N
+    /// Implicit drag rate k of grain i, 1/s: K / m_eff, reduced (two-way) by the response of
+    /// the grain's fluid parcel.
     double drag_rate(std::size_t i) const {
       const auto& s = c->g_[i];
       return s.rate / (1.0 + s.ratio * c->half_ * s.rate);
     }
-    Vec3 drag_velocity(std::size_t i) const { return c->g_[i].target; }
+    Vec3 drag_velocity(std::size_t i) const { return c->g_[i].target; }  ///< fluid velocity u the drag relaxes to, m/s
+    /// Records the drag impulse J (N s) grain i received (two-way: the parcel velocity loses it).
     void add_drag_impulse(std::size_t i, const Vec3& j) const {
       auto& s = c->g_[i];
       s.impulse += j;
       if constexpr (two_way) s.target -= j * (s.ratio / s.effective_mass);  // the parcel gives what the grain gets
     }
-    double effective_mass(std::size_t i) const { return c->g_[i].effective_mass; }
+    double effective_mass(std::size_t i) const { return c->g_[i].effective_mass; }  ///< m + added mass, kg
   };
-  External external() { return External{this}; }
+  External external() { return External{this}; }  ///< the hook to pass to the DEM step
 
   /// After each DEM sub-step: follow re-sorting and removal (grains keyed by global id).
   void after_substep(const Grains& grains) {
@@ -210,14 +225,15 @@ class Coupler {
     w.put(prefix + "last_dt", last_dt_);
     sampler_.save(w, prefix + "sampler.");
   }
+  /// Restores what save() wrote (throws lesdem::Error when records are missing).
   template <class Reader>
   void load(const Reader& r, const std::string& prefix = "coupling.") {
     last_dt_ = r.get_double(prefix + "last_dt");
     sampler_.load(r, prefix + "sampler.");
   }
 
-  const FaceSource& source() const { return source_; }
-  const VoidFractionField& void_fraction() const { return eps_; }
+  const FaceSource& source() const { return source_; }  ///< momentum source for the fluid (two-way)
+  const VoidFractionField& void_fraction() const { return eps_; }  ///< eps of the current interval
   /// Momentum (N s) the grains received from disturbance forces in the last interval.
   Vec3 returned_momentum() const {
     Vec3 s = Vec3::Zero();

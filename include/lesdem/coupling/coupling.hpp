@@ -28,8 +28,8 @@ struct CouplingPolicy {
   static_assert(detail::is_forces<ForceList>::value,
                 "lesdem::coupling::OneWay/TwoWay<VoidFraction, Forces>: the second slot must be a coupling::Forces<...>");
   using category = coupling_tag;
-  using void_fraction_type = VoidFraction;
-  using forces_type = ForceList;
+  using void_fraction_type = VoidFraction;  ///< the void-fraction method
+  using forces_type = ForceList;            ///< the coupling::Forces<...> list
   /// Disturbance forces return to the fluid.
   static constexpr bool two_way = Feedback;
 

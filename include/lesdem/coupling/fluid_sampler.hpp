@@ -61,6 +61,7 @@ class FluidSampler {
   static constexpr bool need_vort = Forces::template needs<field::Vorticity>;
 
  public:
+  /// \param grid the fluid's ChannelGrid
   /// \param gravity acceleration vector, m/s^2 (enters the full pressure gradient as the
   ///        hydrostatic part, grad P_h / rho_f = g)
   FluidSampler(const Grid& grid, Vec3 gravity)
@@ -127,6 +128,7 @@ class FluidSampler {
       w.put(prefix + "prev_u", prev_.x.span()), w.put(prefix + "prev_v", prev_.y.span()), w.put(prefix + "prev_w", prev_.z.span());
     }
   }
+  /// Restores what save() wrote under `prefix`.
   template <class Reader>
   void load(const Reader& r, const std::string& prefix) {
     has_prev_ = r.get_int64(prefix + "has_prev") != 0;

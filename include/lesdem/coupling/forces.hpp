@@ -46,18 +46,22 @@ class Forces {
   /// True when some force reads field tag T.
   template <class T>
   static constexpr bool needs = (F::needs::template contains<T> || ...);
-  static constexpr bool has_drag = (detail::is_drag<F>::value || ...);
+  static constexpr bool has_drag = (detail::is_drag<F>::value || ...);  ///< a Drag<...> is listed
   /// True when some force returns momentum to the fluid (two-way coupling has work to do).
   static constexpr bool any_returns = (F::returns_to_fluid || ...);
+  /// True when force T is listed.
   template <class T>
   static constexpr bool has = (std::is_same_v<T, F> || ...);
-  static constexpr std::size_t size = sizeof...(F);
+  static constexpr std::size_t size = sizeof...(F);  ///< number of forces
 
   Forces() = default;
+  /// The forces with these parameters.
   explicit Forces(F... f) : items_(f...) {}
 
+  /// The force of type T (its parameters).
   template <class T>
   T& get() { return std::get<T>(items_); }
+  /// The force of type T (its parameters).
   template <class T>
   const T& get() const { return std::get<T>(items_); }
 

@@ -14,6 +14,8 @@
 
 namespace lesdem::coupling {
 
+/// The grain -> cell weights of one interval in compressed rows: grain g owns entries
+/// [begin(g), end(g)), each a (cell, weight) pair, the weights of a grain summing to 1.
 class GrainWeights {
  public:
   /// Rebuilds the weights of n grains at positions x(n) with radii r(n).
@@ -52,12 +54,12 @@ class GrainWeights {
     offsets_[n] = static_cast<std::int64_t>(cells_.size());
   }
 
-  std::size_t grains() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-  std::int64_t begin(std::size_t g) const { return offsets_[g]; }
-  std::int64_t end(std::size_t g) const { return offsets_[g + 1]; }
-  std::int64_t cell(std::int64_t e) const { return cells_[static_cast<std::size_t>(e)]; }
-  double weight(std::int64_t e) const { return weights_[static_cast<std::size_t>(e)]; }
-  std::size_t entries() const { return cells_.size(); }
+  std::size_t grains() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }  ///< grains of the last build
+  std::int64_t begin(std::size_t g) const { return offsets_[g]; }  ///< first entry of grain g
+  std::int64_t end(std::size_t g) const { return offsets_[g + 1]; }  ///< one past the last entry of grain g
+  std::int64_t cell(std::int64_t e) const { return cells_[static_cast<std::size_t>(e)]; }  ///< cell of entry e (CellIndex numbering)
+  double weight(std::int64_t e) const { return weights_[static_cast<std::size_t>(e)]; }  ///< weight of entry e, fraction of the grain
+  std::size_t entries() const { return cells_.size(); }  ///< total entries
 
   /// out[c] += sum over grains g of value(g) * w(g, c), for Components values per grain
   /// (value(g, comp)). Deterministic: per-thread buffers summed in thread order.

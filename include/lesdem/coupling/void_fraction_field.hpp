@@ -20,12 +20,14 @@ double cell_volume(const Grid& g, std::int64_t c) {
   return g.dx() * g.dy(j) * g.dz();
 }
 
+/// eps per coupling cell, clamped below at `minimum`, with the solid volume behind it.
 struct VoidFractionField {
   double minimum = 0.3;          ///< lower clamp of eps, accepted (0, 1)
   std::vector<double> eps = {};  ///< per coupling cell
   std::vector<double> solid = {};  ///< unclamped solid volume per cell, m^3
   double clamped_volume = 0.0;   ///< solid volume removed by the clamp, m^3
 
+  /// Throws lesdem::Error unless minimum is in (0, 1).
   void validate() const { require_in_range("void_fraction.minimum", minimum, 0.0, 1.0, {false, false}); }
 
   /// Recomputes eps from weights and the grain volumes volume(g).

@@ -11,8 +11,10 @@
 
 namespace lesdem::coupling::drag {
 
+/// Di Felice (1994): single-sphere C_D with the void-fraction correction eps^(-chi).
 struct DiFelice {
   using category = drag_closure_tag;
+  /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
     const double eps = in.void_fraction, w = in.slip_speed;
     const double re = eps * detail::reynolds(in);

@@ -7,8 +7,10 @@
 
 namespace lesdem::coupling::drag {
 
+/// Ergun (1952) packed-bed drag (the dense branch of Gidaspow).
 struct Ergun {
   using category = drag_closure_tag;
+  /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
     const double eps = in.void_fraction, d = in.diameter;
     // beta / (1 - eps), the (1 - eps) cancelled so eps -> 1 stays finite.

@@ -9,9 +9,11 @@
 
 namespace lesdem::coupling::drag {
 
+/// Gidaspow (1994) drag: Ergun below switch_void_fraction, Wen & Yu at and above.
 struct Gidaspow {
   using category = drag_closure_tag;
   double switch_void_fraction = 0.8;  ///< Ergun below, Wen-Yu at and above
+  /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
     return in.void_fraction < switch_void_fraction ? Ergun{}.coefficient(in) : WenYu{}.coefficient(in);
   }

@@ -9,6 +9,7 @@
 
 namespace lesdem::coupling::drag {
 
+/// Schiller-Naumann (1933) single-sphere drag (no void-fraction correction).
 struct SchillerNaumann {
   using category = drag_closure_tag;
   /// C_D times the slip speed, finite at w = 0 (the Stokes limit 24 mu / (rho d)).
@@ -17,6 +18,7 @@ struct SchillerNaumann {
       return 24.0 * in.viscosity / (in.fluid_density * in.diameter) * (1.0 + 0.15 * std::pow(re, 0.687));
     return 0.44 * in.slip_speed;
   }
+  /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
     const double area = 0.25 * 3.14159265358979323846 * in.diameter * in.diameter;
     return 0.5 * cd_times_slip(detail::reynolds(in), in) * in.fluid_density * area;

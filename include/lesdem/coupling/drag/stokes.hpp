@@ -5,8 +5,10 @@
 
 namespace lesdem::coupling::drag {
 
+/// Stokes drag of a single sphere, K = 3 pi mu d (no slip or void-fraction dependence).
 struct Stokes {
   using category = drag_closure_tag;
+  /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
     return 3.0 * 3.14159265358979323846 * in.viscosity * in.diameter;
   }

@@ -11,8 +11,10 @@
 
 namespace lesdem::coupling::drag {
 
+/// Wen & Yu (1966): Schiller-Naumann C_D at eps Re_p with the eps^(-2.65) correction.
 struct WenYu {
   using category = drag_closure_tag;
+  /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
     const double eps = in.void_fraction;
     const double re_eps = eps * detail::reynolds(in);

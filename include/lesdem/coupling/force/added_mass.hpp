@@ -8,15 +8,19 @@
 
 namespace lesdem::coupling::force {
 
+/// Added mass C_m rho_f V_p (Du_f/Dt - dv/dt): implicit in dv/dt, explicit in Du_f/Dt.
 struct AddedMass {
   using category = fluid_force_tag;
-  using needs = fields<field::MaterialDerivative>;
-  static constexpr bool returns_to_fluid = true;
+  using needs = fields<field::MaterialDerivative>;  ///< reads Du_f/Dt
+  static constexpr bool returns_to_fluid = true;  ///< a disturbance force: the reaction goes to the fluid
   double coefficient = 0.5;  ///< C_m, accepted [0, 2]
+  /// A copy after checking coefficient in [0, 2] (throws lesdem::Error).
   AddedMass validated() const {
     require_in_range("force::AddedMass.coefficient", coefficient, 0.0, 2.0);
     return *this;
   }
+  /// Adds C_m rho_f V_p to the added mass and C_m rho_f V_p Du_f/Dt to the explicit and
+  /// returned forces.
   void contribute(const FluidSample& f, const GrainSample& g, GrainForcing& out) const {
     const double ma = coefficient * f.density * g.volume();
     out.added_mass += ma;

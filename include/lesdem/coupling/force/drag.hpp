@@ -13,16 +13,18 @@ template <class T>
 struct not_a_drag_closure;
 }
 
+/// Drag F_D = K (u_f - v), K from the closure; implicit on the grain side.
 /// \tparam Closure a DragClosure (drag::Gidaspow, drag::DiFelice, drag::WenYu, ...)
 template <class Closure>
 struct Drag {
   static_assert(DragClosure<Closure>,
                 "lesdem::coupling::force::Drag<Closure>: Closure must model DragClosure (see coupling/drag/drag_closure.hpp)");
   using category = fluid_force_tag;
-  using needs = fields<field::Velocity, field::VoidFraction>;
-  using closure_type = Closure;
-  static constexpr bool returns_to_fluid = true;
-  Closure closure{};
+  using needs = fields<field::Velocity, field::VoidFraction>;  ///< reads u_f and eps
+  using closure_type = Closure;  ///< the drag closure
+  static constexpr bool returns_to_fluid = true;  ///< the impulse the grain received goes back to the fluid
+  Closure closure{};  ///< closure and its parameters
+  /// Adds K(d, eps, |u_f - v|, rho_f, mu) to the implicit drag coefficient.
   void contribute(const FluidSample& f, const GrainSample& g, GrainForcing& out) const {
     const double slip = (f.velocity - g.velocity).norm();
     out.drag_coefficient += closure.coefficient({g.diameter, f.void_fraction, slip, f.density, f.density * f.viscosity});

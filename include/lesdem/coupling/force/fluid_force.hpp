@@ -28,14 +28,15 @@ struct Vorticity {};           ///< curl u, 1/s
 /// A compile-time set of field tags.
 template <class... F>
 struct fields {
+  /// True when tag T is in the set.
   template <class T>
   static constexpr bool contains = (std::is_same_v<T, F> || ...);
 };
 
 /// The fluid at one grain (only the fields some force needs are filled).
 struct FluidSample {
-  Vec3 velocity = Vec3::Zero();
-  double void_fraction = 1.0;
+  Vec3 velocity = Vec3::Zero();             ///< u_f, m/s
+  double void_fraction = 1.0;               ///< eps in (0, 1]; 1 when no force needs it
   Vec3 pressure_gradient = Vec3::Zero();    ///< grad P / rho_f, m/s^2
   Vec3 viscous_stress = Vec3::Zero();       ///< nu lap u, m/s^2
   Vec3 material_derivative = Vec3::Zero();  ///< Du/Dt, m/s^2
@@ -46,9 +47,10 @@ struct FluidSample {
 
 /// The grain as the fluid forces see it.
 struct GrainSample {
-  Vec3 velocity;
+  Vec3 velocity;    ///< v, m/s
   double diameter;  ///< m
   double mass;      ///< kg
+  /// V_p = pi d^3 / 6, m^3.
   double volume() const { return 3.14159265358979323846 * diameter * diameter * diameter / 6.0; }
 };
 

@@ -8,10 +8,12 @@
 
 namespace lesdem::coupling::force {
 
+/// Undisturbed-flow pressure-gradient force -V_p grad P (full pressure: buoyancy included).
 struct PressureGradient {
   using category = fluid_force_tag;
-  using needs = fields<field::PressureGradient>;
-  static constexpr bool returns_to_fluid = false;
+  using needs = fields<field::PressureGradient>;  ///< reads grad P / rho_f
+  static constexpr bool returns_to_fluid = false;  ///< acts on grains only (the fluid already carries this stress)
+  /// Adds -rho_f V_p (grad P / rho_f) to the explicit force.
   void contribute(const FluidSample& f, const GrainSample& g, GrainForcing& out) const {
     out.explicit_force -= f.density * g.volume() * f.pressure_gradient;
   }

@@ -15,10 +15,12 @@
 
 namespace lesdem::coupling::force {
 
+/// Saffman shear lift with Mei's finite-Reynolds correction (vector form of Loth & Dorgan).
 struct SaffmanMeiLift {
   using category = fluid_force_tag;
-  using needs = fields<field::Velocity, field::Vorticity>;
-  static constexpr bool returns_to_fluid = true;
+  using needs = fields<field::Velocity, field::Vorticity>;  ///< reads u_f and curl u_f
+  static constexpr bool returns_to_fluid = true;  ///< a disturbance force: the reaction goes to the fluid
+  /// Adds the lift F_L to the explicit and returned forces (nothing at zero slip or vorticity).
   void contribute(const FluidSample& f, const GrainSample& g, GrainForcing& out) const {
     const Vec3 slip = f.velocity - g.velocity;
     const double w = slip.norm(), om = f.vorticity.norm();

@@ -8,9 +8,11 @@
 
 namespace lesdem::coupling::voidfraction {
 
+/// Centre void fraction: the whole grain goes to the cell containing its centre.
 struct Centre {
   using category = void_fraction_method_tag;
-  static constexpr bool grid_bound = true;
+  static constexpr bool grid_bound = true;  ///< support follows the grid
+  /// Emits (cell of x, 1) for a grain at x.
   template <class Grid>
   void spread(const Grid& g, const Vec3& x, double /*radius*/, WeightSink sink) const {
     const CellIndex id(g);

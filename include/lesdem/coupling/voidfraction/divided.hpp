@@ -12,15 +12,18 @@
 
 namespace lesdem::coupling::voidfraction {
 
+/// Divided void fraction: 29 equal-volume sample points, each sending 1/29 of the grain to
+/// the cell containing it.
 struct Divided {
   using category = void_fraction_method_tag;
-  static constexpr bool grid_bound = true;
+  static constexpr bool grid_bound = true;  ///< support follows the grid
 
   /// Sample offsets in units of the radius, and their volume fractions (sum 1).
   /// 1 centre point (the inner sphere r < r1) + 2 shells x 14 directions (6 axes + 8
   /// diagonals) = 29 points of volume 1/29 each; shell radii at the centroid of each
   /// equal-volume shell's radial mass.
   static constexpr int points = 29;
+  /// The 29 sample offsets, in units of the radius.
   static const std::array<std::array<double, 3>, points>& offsets() {
     static const auto table = [] {
       std::array<std::array<double, 3>, points> t{};
@@ -45,6 +48,7 @@ struct Divided {
     return table;
   }
 
+  /// Emits (cell, 1/29) for each sample point x + radius * offset.
   template <class Grid>
   void spread(const Grid& g, const Vec3& x, double radius, WeightSink sink) const {
     const CellIndex id(g);

@@ -15,18 +15,22 @@
 
 namespace lesdem::coupling::voidfraction {
 
+/// Kernel void fraction: a Gaussian of sigma = smoothing d integrated over each cell,
+/// reflected at the walls, truncated at cutoff sigmas and renormalised.
 struct Kernel {
   using category = void_fraction_method_tag;
-  static constexpr bool grid_bound = false;
+  static constexpr bool grid_bound = false;  ///< support follows the grain size, not the grid
   double smoothing = 0.5;  ///< sigma / d; accepted (0.1, 10]; d/2: the most accurate porosity inside a bed on wall-refined grids (bench/coupling study)
   double cutoff = 3.0;     ///< truncation radius in sigmas; accepted [2, 6]
 
+  /// A copy after checking smoothing in (0.1, 10] and cutoff in [2, 6] (throws lesdem::Error).
   Kernel validated() const {
     require_in_range("voidfraction::Kernel.smoothing", smoothing, 0.1, 10.0, {false, true});
     require_in_range("voidfraction::Kernel.cutoff", cutoff, 2.0, 6.0);
     return *this;
   }
 
+  /// Emits the normalised cell integrals of the Gaussian for a grain at x.
   template <class Grid>
   void spread(const Grid& g, const Vec3& x, double radius, WeightSink sink) const {
     const CellIndex id(g);

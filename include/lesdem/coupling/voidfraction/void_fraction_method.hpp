@@ -19,8 +19,9 @@ struct void_fraction_method_tag {};
 /// Receives the (cell, weight) pairs of one grain. Cell index = coupling cell numbering
 /// (see CellIndex); weights are fractions of the grain (>= 0, summing to 1).
 struct WeightSink {
-  std::vector<std::int64_t>* cells;
-  std::vector<double>* weights;
+  std::vector<std::int64_t>* cells;  ///< cell indices, appended to
+  std::vector<double>* weights;      ///< weights, appended to
+  /// Appends the pair (cell, w).
   void add(std::int64_t cell, double w) const {
     cells->push_back(cell);
     weights->push_back(w);
@@ -29,12 +30,18 @@ struct WeightSink {
 
 /// Cell numbering shared by every coupling array: c = (k ny + j) nx + i, i fastest.
 struct CellIndex {
+  /// Cells of the grid in x, y, z.
+  ///@{
   int nx, ny, nz;
+  ///@}
+  /// The numbering of grid g.
   template <class Grid>
   explicit CellIndex(const Grid& g) : nx(g.nx()), ny(g.ny()), nz(g.nz()) {}
+  /// c of cell (i, j, k).
   std::int64_t operator()(int i, int j, int k) const {
     return (static_cast<std::int64_t>(k) * ny + j) * nx + i;
   }
+  /// Number of cells nx ny nz.
   std::int64_t size() const { return static_cast<std::int64_t>(nx) * ny * nz; }
 };
 
