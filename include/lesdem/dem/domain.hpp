@@ -19,9 +19,10 @@ namespace lesdem::dem {
 struct Domain {
   Vec3 lo = Vec3::Zero();                      ///< m
   Vec3 hi = Vec3::Ones();                      ///< m, > lo on periodic axes
-  std::array<bool, 3> periodic{false, false, false};
+  std::array<bool, 3> periodic{false, false, false};  ///< periodic x, y, z; default none
 
-  Vec3 length() const { return hi - lo; }
+  Vec3 length() const { return hi - lo; }  ///< hi - lo, m
+  /// Throws lesdem::Error unless hi > lo on every periodic axis.
   void validate() const {
     for (int d = 0; d < 3; ++d)
       if (periodic[d] && !(hi[d] > lo[d]))
@@ -36,9 +37,12 @@ struct PlaneWall {
   Vec3 normal = Vec3::UnitY();      ///< unit (normalised by validate), into the domain
   Vec3 velocity = Vec3::Zero();     ///< in-plane wall velocity, m/s (moving floor / lid)
 
-  /// Wall y = const facing +y (a floor) or -y (a lid).
+  /// Wall y = const facing +y (a floor).
   static PlaneWall floor(double y) { return {Vec3(0, y, 0), Vec3::UnitY(), Vec3::Zero()}; }
+  /// Wall y = const facing -y (a lid).
   static PlaneWall lid(double y) { return {Vec3(0, y, 0), -Vec3::UnitY(), Vec3::Zero()}; }
+  /// A copy with a unit normal and the velocity projected into the plane; throws
+  /// lesdem::Error for a zero or non-finite normal.
   PlaneWall validated() const {
     const double l = normal.norm();
     if (!(l > 0.0) || !std::isfinite(l)) throw Error("dem.wall.normal", lesdem::detail::to_text(l) + " (norm)", "a non-zero finite vector");
@@ -52,7 +56,7 @@ struct PlaneWall {
 /// Outflow face: grains whose centre has coordinate[axis] > position are removed at the end
 /// of the step in which they crossed, and recorded.
 struct Outflow {
-  bool enabled = false;
+  bool enabled = false;    ///< default false: no outflow
   int axis = 0;            ///< 0 = x, 1 = y, 2 = z; must not be periodic
   double position = 0.0;   ///< m
 };
@@ -62,7 +66,8 @@ struct OutflowRecord {
   std::vector<std::uint64_t> ids;  ///< global ids
   std::vector<double> masses;      ///< kg
   std::vector<double> times;       ///< s, end of the step in which they were removed
-  std::size_t size() const { return ids.size(); }
+  std::size_t size() const { return ids.size(); }  ///< grains removed
+  /// Mass of the grains removed, kg.
   double total_mass() const { return std::accumulate(masses.begin(), masses.end(), 0.0); }
 };
 

@@ -32,7 +32,10 @@ concept ExternalForcing =
 
 /// No external forcing: a pure DEM step.
 struct NoExternal {
+  /// All parts off.
+  ///@{
   static constexpr bool has_force = false, has_drag = false, has_added_mass = false;
+  ///@}
 };
 static_assert(ExternalForcing<NoExternal>);
 

@@ -26,16 +26,16 @@ class NeighborList {
  public:
   using category = half_list_tag;
 
-  std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-  std::size_t num_pairs() const { return nbr_.size(); }
-  std::size_t num_neighbors(std::size_t i) const { return offsets_[i + 1] - offsets_[i]; }
-  std::size_t neighbor(std::size_t i, std::size_t k) const { return nbr_[offsets_[i] + k]; }
+  std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }  ///< grains (rows)
+  std::size_t num_pairs() const { return nbr_.size(); }  ///< pairs stored
+  std::size_t num_neighbors(std::size_t i) const { return offsets_[i + 1] - offsets_[i]; }  ///< entries of row i
+  std::size_t neighbor(std::size_t i, std::size_t k) const { return nbr_[offsets_[i] + k]; }  ///< j of entry k of row i
   /// Displacement to add to x_i - x_j for entry k of row i (periodic image), m.
   const Vec3& shift(std::size_t i, std::size_t k) const { return shifts_[image_[offsets_[i] + k]]; }
 
-  const std::uint32_t* offsets() const { return offsets_.data(); }
-  const std::uint32_t* neighbors() const { return nbr_.data(); }
-  const std::uint8_t* images() const { return image_.data(); }
+  const std::uint32_t* offsets() const { return offsets_.data(); }  ///< row starts (size() + 1 values), for kernels
+  const std::uint32_t* neighbors() const { return nbr_.data(); }  ///< j of every entry, row by row
+  const std::uint8_t* images() const { return image_.data(); }    ///< image code of every entry (see shifts())
   /// The 27 image shifts (code = (sx+1) + 3 (sy+1) + 9 (sz+1), shift = (sx Lx, sy Ly, sz Lz)).
   const std::array<Vec3, 27>& shifts() const { return shifts_; }
 
@@ -145,6 +145,7 @@ class NeighborList {
     w.put(prefix + "geometry", geo);
     w.put(prefix + "cells", std::vector<std::int64_t>{nc_[0], nc_[1], nc_[2]});
   }
+  /// Restores what save() wrote under `prefix`.
   template <class Reader>
   void load(const Reader& r, const std::string& prefix) {
     const auto off = r.template get_vector<std::int64_t>(prefix + "offsets");

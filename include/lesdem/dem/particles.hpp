@@ -41,13 +41,13 @@ class Particles {
   static_assert(detail::one_of<field::GlobalId, Fields...>, "lesdem::dem::Particles<Fields...>: field::GlobalId is required");
 
  public:
-  using fields = field::list<Fields...>;
+  using fields = field::list<Fields...>;  ///< the field tags stored
   /// True when the store has field F (usable in if constexpr / requires).
   template <class F>
   static constexpr bool has = fields::template contains<F>;
 
-  std::size_t size() const { return n_; }
-  bool empty() const { return n_ == 0; }
+  std::size_t size() const { return n_; }  ///< grains stored
+  bool empty() const { return n_ == 0; }   ///< no grain stored
 
   /// Reserves room for n grains in every column.
   void reserve(std::size_t n) {
@@ -73,6 +73,7 @@ class Particles {
     else
       return (column_data<F>()[i]);
   }
+  /// Read-only element access (Eigen::Map<const Vec3> or a value).
   template <class F>
     requires(has<F>)
   decltype(auto) get(std::size_t i) const {
@@ -86,6 +87,7 @@ class Particles {
   template <class F>
     requires(has<F>)
   typename F::value_type* data() { return column_data<F>(); }
+  /// Raw contiguous column, read-only.
   template <class F>
     requires(has<F>)
   const typename F::value_type* data() const { return column_data<F>(); }
@@ -93,6 +95,7 @@ class Particles {
   template <class F>
     requires(has<F>)
   std::span<typename F::value_type> column() { return {column_data<F>(), n_ * F::components}; }
+  /// The whole column as a read-only span.
   template <class F>
     requires(has<F>)
   std::span<const typename F::value_type> column() const { return {column_data<F>(), n_ * F::components}; }
@@ -122,6 +125,7 @@ class Particles {
     w.put(prefix + "next_id", static_cast<std::uint64_t>(next_id_));
     (save_column<Fields>(w, prefix), ...);
   }
+  /// Restores what save() wrote under `prefix`.
   template <class Reader>
   void load(const Reader& r, const std::string& prefix) {
     n_ = static_cast<std::size_t>(r.get_int64(prefix + "size"));

@@ -11,8 +11,10 @@ template <class R>
 concept RotationPolicy = std::same_as<typename R::category, rotation_tag> &&
                          std::convertible_to<decltype(R::enabled), bool>;
 namespace rotation {
-struct Free { using category = rotation_tag; static constexpr bool enabled = true; };
-struct None { using category = rotation_tag; static constexpr bool enabled = false; };
+/// Grains rotate: angular velocity, torque and inertia are stored and integrated.
+struct Free { using category = rotation_tag; static constexpr bool enabled = true; /**< rotation on */ };
+/// Grains do not rotate: no rotational storage or loop.
+struct None { using category = rotation_tag; static constexpr bool enabled = false; /**< rotation off */ };
 static_assert(RotationPolicy<Free> && RotationPolicy<None>);
 }  // namespace rotation
 }  // namespace lesdem::dem

@@ -7,9 +7,12 @@
 #include <cstdint>
 
 namespace lesdem::dem::insertion {
+/// splitmix64 generator: deterministic for a given seed on every platform.
 class Random {
  public:
+  /// A generator with this seed (any value).
   explicit Random(std::uint64_t seed) : s_(seed) {}
+  /// Next 64-bit value.
   std::uint64_t next() {
     std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -18,6 +21,7 @@ class Random {
   }
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  /// Uniform in [a, b).
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
 
  private:

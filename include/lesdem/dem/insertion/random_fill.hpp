@@ -17,36 +17,46 @@ namespace lesdem::dem::insertion {
 
 /// A sphere to insert.
 struct Sphere {
-  Vec3 centre;
-  double radius;
+  Vec3 centre;    ///< m
+  double radius;  ///< m
 };
 
 /// Diameters uniformly distributed in [d_min, d_max] (equal: monodisperse), m.
 struct Diameters {
-  double d_min = 0.5e-3;
-  double d_max = 0.5e-3;
+  double d_min = 0.5e-3;  ///< smallest diameter, m, > 0; default 0.5 mm
+  double d_max = 0.5e-3;  ///< largest diameter, m, >= d_min; default 0.5 mm
+  /// Throws lesdem::Error unless 0 < d_min <= d_max.
   void validate() const {
     require_positive("dem.insertion.d_min", d_min);
     if (!(d_max >= d_min)) throw Error("dem.insertion.d_max", lesdem::detail::to_text(d_max), ">= d_min");
   }
+  /// One diameter drawn from rng, m.
   double sample(Random& rng) const { return d_min == d_max ? d_min : rng.uniform(d_min, d_max); }
 };
 
 /// Axis-aligned box [lo, hi] that inserted spheres lie inside.
 struct Box {
+  /// Corners, m.
+  ///@{
   Vec3 lo = Vec3::Zero(), hi = Vec3::Ones();
+  ///@}
+  /// A uniform random centre for a sphere of radius r lying inside the box, m.
   Vec3 sample(Random& rng, double r) const {
     return {rng.uniform(lo.x() + r, hi.x() - r), rng.uniform(lo.y() + r, hi.y() - r), rng.uniform(lo.z() + r, hi.z() - r)};
   }
-  bool fits(double r) const { return (hi - lo).minCoeff() > 2 * r; }
-  Vec3 centre() const { return 0.5 * (lo + hi); }
+  bool fits(double r) const { return (hi - lo).minCoeff() > 2 * r; }  ///< a sphere of radius r fits
+  Vec3 centre() const { return 0.5 * (lo + hi); }  ///< (lo + hi) / 2, m
 };
 
 /// Vertical (y) cylinder: axis through (x, z) = (centre.x, centre.z), y in [y_lo, y_hi].
 struct Cylinder {
   Vec3 centre = Vec3::Zero();  ///< x, z of the axis (y ignored)
   double radius = 1e-3;        ///< m
+  /// y range, m.
+  ///@{
   double y_lo = 0.0, y_hi = 1e-2;
+  ///@}
+  /// A uniform random centre for a sphere of radius r lying inside the cylinder, m.
   Vec3 sample(Random& rng, double r) const {
     const double rr = radius - r;
     for (;;) {
@@ -54,7 +64,7 @@ struct Cylinder {
       if (a * a + b * b <= rr * rr) return {centre.x() + a, rng.uniform(y_lo + r, y_hi - r), centre.z() + b};
     }
   }
-  bool fits(double r) const { return radius > r && y_hi - y_lo > 2 * r; }
+  bool fits(double r) const { return radius > r && y_hi - y_lo > 2 * r; }  ///< a sphere of radius r fits
 };
 
 /// Cubic lattice of spheres of diameter d with spacing `spacing` (>= d) filling the box.

@@ -11,15 +11,21 @@
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
 
 namespace lesdem::dem::rolling {
+/// Constant directional rolling resistance (LIGGGHTS `rolling_friction cdt`), capped so it
+/// never reverses the rolling it resists.
 struct ConstantTorque {
   using category = rolling_resistance_tag;
-  static constexpr bool enabled = true;
+  static constexpr bool enabled = true;  ///< evaluated in the contact kernel
   double coefficient = 0.1;  ///< mu_r (dimensionless), >= 0
 
+  /// A copy after checking coefficient >= 0 (throws lesdem::Error).
   ConstantTorque validated() const {
     require_non_negative("dem.rolling.coefficient", coefficient);
     return *this;
   }
+  /// Torque on grain i, N m: -min(mu_r R* |F_n|, cap) w_r / |w_r|.
+  /// \param cp the contact (normal, effective radius R*, time step)
+  /// \param fn normal force magnitude, N
   /// \param omega_rel w_i - w_j (w_i for a wall), rad/s
   /// \param inv_inertia_sum 1/I_i + 1/I_j (1/I_i for a wall), 1/(kg m^2)
   Vec3 torque(const ContactPoint& cp, double fn, const Vec3& omega_rel, double inv_inertia_sum) const {

@@ -4,11 +4,12 @@
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
 
 namespace lesdem::dem::rolling {
+/// No rolling resistance (the default).
 struct None {
   using category = rolling_resistance_tag;
-  static constexpr bool enabled = false;
-  None validated() const { return *this; }
-  Vec3 torque(const ContactPoint&, double, const Vec3&, double) const { return Vec3::Zero(); }
+  static constexpr bool enabled = false;  ///< compiled out of the contact kernel
+  None validated() const { return *this; }  ///< nothing to check
+  Vec3 torque(const ContactPoint&, double, const Vec3&, double) const { return Vec3::Zero(); }  ///< zero, N m
 };
 static_assert(RollingResistance<None>);
 }  // namespace lesdem::dem::rolling
