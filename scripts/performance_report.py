@@ -2,7 +2,11 @@
 # SPDX-License-Identifier: MIT
 """Assembles docs/performance.md from the study outputs of scripts/accuracy-cost:
 markdown tables of the studies, the optional-effect costs as ratios to the base scene, and
-PNG Pareto plots (error vs wall seconds). Written atomically (temporary file + rename)."""
+PNG Pareto plots (error vs wall seconds). Written atomically (temporary file + rename).
+  performance_report.py TMP OUT MD REPS    the whole page (scripts/accuracy-cost)
+  performance_report.py --fluid-only OUT MD  only the fluid section, rebuilt from
+      OUT/fluid_accuracy.json; every other section of MD is kept byte for byte.
+  performance_report.py --stamp JSON         adds the date and git revision to a study output."""
 import csv
 import datetime
 import json
@@ -104,6 +108,147 @@ def effects_table(out, reps):
     return s + f"\nMedians of {reps} repetitions, wall time, measured in the same run.\n"
 
 
+FLUID_TITLE = "## Fluid: resolution, SGS model and wall-normal diffusion"
+SGS_NAMES = {"none": "None (coarse DNS)", "smagorinsky": "Smagorinsky (Cs 0.17, van Driest)", "wale": "WALE (Cw 0.325)"}
+
+
+def fluid_rows(out):
+    p = os.path.join(out, "fluid_accuracy.json")
+    if not os.path.exists(p):
+        return None, []
+    d = json.load(open(p))
+    return d, [r for r in d["rows"].values()]
+
+
+def fluid_plot(out):
+    meta, rows = fluid_rows(out)
+    rows = [r for r in rows if r["ok"]]
+    if not rows:
+        return None
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("performance_report: matplotlib missing, fluid plot skipped")
+        return None
+    markers = {"none": "o", "smagorinsky": "s", "wale": "^"}
+    grids = sorted({(r["nx"], r["ny"], r["nz"]) for r in rows}, key=lambda g: g[0] * g[1] * g[2])
+    colours = dict(zip(grids, ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    for ax, key, halves, label in ((axes[0], "u_plus_rel_l2", "u_plus_rel_l2_halves", "U+ relative L2 error"),
+                                   (axes[1], "urms_peak_rel", "urms_peak_rel_halves", "u_rms+ peak relative error")):
+        for g in grids:
+            cn = sorted([r for r in rows if (r["nx"], r["ny"], r["nz"]) == g and r["wall_normal_diffusion"] != "explicit"],
+                        key=lambda r: r["s_per_T"])
+            ax.plot([r["s_per_T"] for r in cn], [r[key] for r in cn], "-", color=colours[g], lw=0.8,
+                    label=f"{g[0]}x{g[1]}x{g[2]}")
+            for r in [r for r in rows if (r["nx"], r["ny"], r["nz"]) == g]:
+                expl = r["wall_normal_diffusion"] == "explicit"
+                lo, hi = min(r[halves]), max(r[halves])
+                ax.errorbar([r["s_per_T"]], [r[key]], yerr=[[max(r[key] - lo, 0)], [max(hi - r[key], 0)]],
+                            marker=markers[r["sgs"]], color=colours[g], mfc="none" if expl else colours[g], ms=7, capsize=2)
+                if expl:
+                    ax.annotate("explicit", (r["s_per_T"], r[key]), fontsize=7, xytext=(4, 4), textcoords="offset points")
+        ax.set_xscale("log"), ax.set_yscale("log")
+        ax.set_xlabel("wall s per delta/u_tau (1 core)"), ax.set_ylabel(label)
+    for sgs, m in markers.items():
+        axes[1].plot([], [], m, color="k", label=SGS_NAMES[sgs])
+    axes[1].plot([], [], "^", color="k", mfc="none", label="WALE, explicit y-diffusion")
+    axes[0].legend(fontsize=7, title="grid (lines: Crank-Nicolson)", title_fontsize=7)
+    axes[1].legend(fontsize=7)
+    fig.suptitle("Re_tau = 180 channel vs MKM DNS: error vs cost (bars: the two halves of the average)", fontsize=9)
+    fig.tight_layout(), fig.savefig(os.path.join(out, "fluid_accuracy.png"), dpi=120), plt.close(fig)
+    return "fluid_accuracy.png"
+
+
+def fluid_section(out):
+    meta, rows = fluid_rows(out)
+    if not rows:
+        return ""
+    png = fluid_plot(out)
+    ok = [r for r in rows if r["ok"]]
+    loads = [r["load_average_start"] for r in rows] + [r["load_average_end"] for r in rows]
+    s = [FLUID_TITLE + "\n",
+         f"Measured by `lesdem_study_fluid_accuracy {meta['mode']}` (bench/fluid/study_fluid_accuracy.cpp, "
+         f"`scripts/accuracy-cost`) on {meta.get('date', 'the date of the CSV')} at commit {meta.get('commit', 'unknown')}, "
+         f"on {meta['machine']}, **1 thread**, 1 repetition per row (each row is one run of hundreds to thousands of steps; "
+         f"s/step is the median over all its steps). Load average (1 min) over the study: "
+         f"{min(loads):.2f} to {max(loads):.2f} on {os.cpu_count()} cores"
+         + (" (other engineers' compiles and benchmarks shared the machine, so wall times are inflated and noisy; "
+            "the steps per delta/u_tau and the errors are not affected)" if max(loads) > 1.2 else "") + ".\n",
+         f"Case: {meta['case']}; dy1+ = {meta['dy1_plus_nominal']} at every resolution (first cell fixed, geometric grading), "
+         f"CFL {meta['cfl']}, {meta['spinup_T']:g} delta/u_tau spin-up + {meta['average_T']:g} delta/u_tau averaging "
+         f"(samples every {meta['sample_every']} steps). Error: relative L2 of U+ over 1 < y+ < Re_tau and relative errors "
+         f"of the u_rms+ and -u'v'+ peaks against MKM chan180, each in the run's own wall units. "
+         "Cost: wall s per delta/u_tau = median s/step x steps per delta/u_tau. In brackets: the same errors from the first "
+         "and the second half of the averaging window alone — their spread is the averaging (sampling) error of the row, "
+         "which the short window does not make small.\n",
+         "| grid (dx+, dz+, centre dy+) | SGS | y-diffusion | Re_tau | U+ rel. L2 [halves] | u_rms+ peak err [halves] "
+         "| -u'v'+ peak err | mean dt+ (viscous-bound steps) | steps | s/step | wall s per delta/u_tau | wall s | load |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        g = f"{r['nx']}x{r['ny']}x{r['nz']}"
+        y = "explicit" if r["wall_normal_diffusion"] == "explicit" else "Crank-Nicolson"
+        if not r["ok"]:
+            s.append(f"| {g} | {r['sgs']} | {y} | failed: {r.get('failure', '')} |||||||||")
+            continue
+        h, u = r["u_plus_rel_l2_halves"], r["urms_peak_rel_halves"]
+        s.append(f"| {g} ({r['dx_plus']:.0f}, {r['dz_plus']:.0f}, {r['dy_centre_plus']:.1f}) | {SGS_NAMES[r['sgs']]} | {y} "
+                 f"| {r['re_tau']:.1f} | {r['u_plus_rel_l2']:.3f} [{h[0]:.3f}, {h[1]:.3f}] "
+                 f"| {r['urms_peak_rel']:.3f} [{u[0]:.3f}, {u[1]:.3f}] | {r['uv_peak_rel']:.3f} "
+                 f"| {r['dt_plus_mean']:.3f} ({100 * r['viscous_bound_fraction']:.0f} %) | {r['steps']} "
+                 f"| {r['s_per_step_median']:.4f} | {r['s_per_T']:.1f} | {r['wall_s']:.0f} "
+                 f"| {r['load_average_start']:.1f}-{r['load_average_end']:.1f} |")
+    s.append(f"\nTotal: {sum(r['wall_s'] for r in rows):.0f} wall s for {len(rows)} runs.\n")
+    cmp = []
+    for r in ok:
+        if r["wall_normal_diffusion"] != "explicit":
+            continue
+        c = next((q for q in ok if (q["nx"], q["ny"], q["nz"], q["sgs"]) == (r["nx"], r["ny"], r["nz"], r["sgs"])
+                  and q["wall_normal_diffusion"] != "explicit"), None)
+        if c:
+            cmp.append(f"- {r['nx']}x{r['ny']}x{r['nz']}, {SGS_NAMES[r['sgs']]}: explicit mean dt+ {r['dt_plus_mean']:.3f} "
+                       f"(viscous limit binding on {100 * r['viscous_bound_fraction']:.0f} % of steps) vs Crank-Nicolson "
+                       f"{c['dt_plus_mean']:.3f} (viscous limit binding on {100 * c['viscous_bound_fraction']:.0f} %): "
+                       f"{c['dt_plus_mean'] / r['dt_plus_mean']:.2f}x larger step; s/step {r['s_per_step_median']:.4f} vs "
+                       f"{c['s_per_step_median']:.4f} (the tridiagonal solves cost "
+                       f"{100 * (c['s_per_step_median'] / r['s_per_step_median'] - 1):+.0f} %); wall s per delta/u_tau "
+                       f"{r['s_per_T']:.1f} vs {c['s_per_T']:.1f} ({r['s_per_T'] / c['s_per_T']:.2f}x); U+ L2 "
+                       f"{r['u_plus_rel_l2']:.3f} vs {c['u_plus_rel_l2']:.3f}, u_rms+ peak {r['urms_peak_rel']:.3f} vs "
+                       f"{c['urms_peak_rel']:.3f}.")
+    if cmp:
+        s.append("Explicit vs Crank-Nicolson wall-normal diffusion (same grid, same SGS, same start; dt = 0.8 x the "
+                 "smaller of the advective and the explicit viscous limit, the latter without 1/dy^2 under "
+                 "Crank-Nicolson):\n\n" + "\n".join(cmp) + "\n")
+    if png:
+        s.append(f"![{png}](performance/{png})\n")
+    return "\n".join(s)
+
+
+def replace_fluid_section(out, md_path):
+    """Rebuilds only the fluid section of md_path from out/fluid_accuracy.json."""
+    text = open(md_path).read() if os.path.exists(md_path) else "# Performance: what accuracy costs in time\n"
+    sec = fluid_section(out)
+    if not sec:
+        print("performance_report: no fluid_accuracy.json in " + out)
+        return
+    sec = sec.rstrip("\n") + "\n\n"
+    if FLUID_TITLE in text:
+        a = text.index(FLUID_TITLE)
+        b = text.find("\n## ", a + len(FLUID_TITLE))
+        text = text[:a] + sec + (text[b + 1:] if b >= 0 else "")
+    else:
+        b = text.find("\n## The cost of each optional effect")
+        if b < 0:
+            b = text.find("\n## Side by side")
+        text = (text[:b + 1] + sec + text[b + 1:]) if b >= 0 else text.rstrip("\n") + "\n\n" + sec
+    tmp_path = md_path + ".tmp"
+    with open(tmp_path, "w") as f:
+        f.write(text)
+    os.replace(tmp_path, md_path)
+
+
 def main(tmp, out, md_path, reps):
     root = os.path.dirname(os.path.dirname(os.path.abspath(md_path)))
     plots = pareto_plots(out)
@@ -123,6 +268,9 @@ def main(tmp, out, md_path, reps):
     for png in ("coupling_interval.png", "coupling_voidfraction.png"):
         if png in plots:
             parts.append(f"\n![{png}](performance/{png})\n")
+    fl = fluid_section(out)
+    if fl:
+        parts.append(fl)
     eff = effects_table(out, reps)
     if eff:
         parts.append("\n## The cost of each optional effect\n\nWhat a scene's type leaves out costs nothing: the base "
@@ -137,5 +285,24 @@ def main(tmp, out, md_path, reps):
     os.replace(tmp_path, md_path)
 
 
+def stamp(path):
+    """Records the date and the source revision (git describe --dirty) of a fresh study output."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    try:
+        rev = subprocess.check_output(["git", "-C", root, "describe", "--always", "--dirty"], text=True).strip()
+    except Exception:
+        rev = "unknown"
+    d = json.load(open(path))
+    d["date"], d["commit"] = str(datetime.date.today()), rev
+    with open(path + ".tmp", "w") as f:
+        json.dump(d, f, indent=2)
+    os.replace(path + ".tmp", path)
+
+
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]))
+    if sys.argv[1] == "--stamp":
+        stamp(sys.argv[2])
+    elif sys.argv[1] == "--fluid-only":
+        replace_fluid_section(sys.argv[2], sys.argv[3])
+    else:
+        main(sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]))

@@ -19,6 +19,7 @@
 #include "lesdem/io.hpp"
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/vtk.hpp"
+#include "channel_dns.hpp"
 
 namespace fs = std::filesystem;
 namespace ld = lesdem;
@@ -151,69 +152,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   return p;
 }
 
-// ---- DNS reference ---------------------------------------------------------------------
-struct Dns {
-  std::string file;
-  double re_tau = 0;
-  std::vector<double> yp, up, uu, vv, ww, uv;
-};
-
-std::vector<std::vector<double>> read_table(const fs::path& path) {
-  std::ifstream is(path);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  while (std::getline(is, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    std::vector<double> r;
-    double x;
-    while (ss >> x) r.push_back(x);
-    if (!r.empty()) rows.push_back(r);
-  }
-  return rows;
-}
-
-// The DNS profile whose Re_tau is nearest the simulated one (MKM 180/395/590, LM 550).
-Dns load_dns(double re_tau) {
-  const fs::path dir = LESDEM_CHANNEL_DNS_DIR;
-  struct C { double re; const char* mean; const char* fluc; bool lm; };
-  const C cases[] = {{178.12, "chan180.means", "chan180.reystress", false},
-                     {392.24, "chan395.means", "chan395.reystress", false},
-                     {543.50, "LM_Channel_0550_mean_prof.dat", "LM_Channel_0550_vel_fluc_prof.dat", true},
-                     {587.19, "chan590.means", "chan590.reystress", false}};
-  const C* best = &cases[1];
-  for (const auto& c : cases)
-    if (std::abs(std::log(c.re / std::max(re_tau, 1.0))) < std::abs(std::log(best->re / std::max(re_tau, 1.0)))) best = &c;
-  Dns d;
-  d.file = best->mean;
-  d.re_tau = best->re;
-  const auto m = read_table(dir / best->mean), f = read_table(dir / best->fluc);
-  if (m.empty() || f.size() != m.size()) return Dns{};
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    d.yp.push_back(m[i][1]);
-    d.up.push_back(m[i][2]);
-    d.uu.push_back(f[i][2]);
-    d.vv.push_back(f[i][3]);
-    d.ww.push_back(f[i][4]);
-    d.uv.push_back(f[i][5]);
-  }
-  return d;
-}
-
-double interp(const std::vector<double>& x, const std::vector<double>& y, double xi) {
-  if (xi <= x.front()) return y.front();
-  if (xi >= x.back()) return y.back();
-  const auto it = std::upper_bound(x.begin(), x.end(), xi);
-  const std::size_t i = static_cast<std::size_t>(it - x.begin());
-  const double t = (xi - x[i - 1]) / (x[i] - x[i - 1]);
-  return (1 - t) * y[i - 1] + t * y[i];
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using ld::examples::median_of;
 
 template <class Sgs>
 int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
@@ -310,16 +249,10 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   // ---- profiles in wall units and the DNS comparison
   const auto prof = flow.profile();
   const double ut = prof.u_tau, nu = p.nu;
+  const auto wu = ld::examples::wall_units(prof, nu);
   ld::io::CsvTable table({"y", "y_plus", "u_plus", "urms_plus", "vrms_plus", "wrms_plus", "uv_plus", "k_plus"});
-  std::vector<double> yp, up, urms, uvp;
-  for (std::size_t j = 0; j < prof.y.size(); ++j) {
-    yp.push_back(prof.y[j] * ut / nu);
-    up.push_back(prof.u[j] / ut);
-    urms.push_back(std::sqrt(std::max(prof.uu[j], 0.0)) / ut);
-    uvp.push_back(prof.uv[j] / (ut * ut));
-    table.add_row({prof.y[j], yp.back(), up.back(), urms.back(), std::sqrt(std::max(prof.vv[j], 0.0)) / ut,
-                   std::sqrt(std::max(prof.ww[j], 0.0)) / ut, uvp.back(), prof.k[j] / (ut * ut)});
-  }
+  for (std::size_t j = 0; j < prof.y.size(); ++j)
+    table.add_row({wu.y[j], wu.yp[j], wu.up[j], wu.urms[j], wu.vrms[j], wu.wrms[j], wu.uv[j], wu.k[j]});
   table.write(out / "profiles.csv");
 
   ld::io::JsonObject summary, params, dnsj, timers;
@@ -327,8 +260,8 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   summary.set("cells", static_cast<long long>(grid.cells()));
   summary.set("steps", flow.steps());
   summary.set("simulated_time", flow.time());
-  summary.set("seconds_per_step", median(step_seconds));
-  summary.set("us_per_cell_step", 1e6 * median(step_seconds) / static_cast<double>(grid.cells()));
+  summary.set("seconds_per_step", median_of(step_seconds));
+  summary.set("us_per_cell_step", 1e6 * median_of(step_seconds) / static_cast<double>(grid.cells()));
   summary.set("wall_seconds", ld::wall_seconds() - wall0);
   summary.set("threads", ld::max_threads());
   summary.set("re_tau", prof.re_tau);
@@ -344,31 +277,18 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   summary.set("dy_centre_plus", grid.dy(p.ny / 2) * ut / nu);
   summary.set("dx_plus", grid.dx() * ut / nu);
   summary.set("dz_plus", grid.dz() * ut / nu);
-  const Dns dns = load_dns(prof.re_tau);
+  const auto dns = ld::examples::load_channel_dns(LESDEM_CHANNEL_DNS_DIR, prof.re_tau);
   if (!dns.yp.empty() && prof.samples > 0 && ut > 0) {
-    // relative L2 of U+ over 1 < y+ < Re_tau (trapezoid in y+ on the DNS points)
-    double num = 0, den = 0;
-    for (std::size_t i = 1; i < dns.yp.size(); ++i) {
-      const double a = dns.yp[i - 1], b = dns.yp[i];
-      if (a < 1.0 || b > std::min(prof.re_tau, yp.back())) continue;
-      const double ea = interp(yp, up, a) - dns.up[i - 1], eb = interp(yp, up, b) - dns.up[i];
-      num += 0.5 * (b - a) * (ea * ea + eb * eb);
-      den += 0.5 * (b - a) * (dns.up[i - 1] * dns.up[i - 1] + dns.up[i] * dns.up[i]);
-    }
-    double dns_urms = 0, dns_uv = 0;
-    for (std::size_t i = 0; i < dns.yp.size(); ++i)
-      dns_urms = std::max(dns_urms, std::sqrt(dns.uu[i])), dns_uv = std::max(dns_uv, -dns.uv[i]);
-    double les_urms = 0, les_uv = 0;
-    for (std::size_t j = 0; j < yp.size(); ++j) les_urms = std::max(les_urms, urms[j]), les_uv = std::max(les_uv, -uvp[j]);
+    const auto e = ld::examples::compare_with_dns(wu, prof.re_tau, dns);
     dnsj.set("dns_file", dns.file);
     dnsj.set("dns_re_tau", dns.re_tau);
-    dnsj.set("u_plus_rel_l2", den > 0 ? std::sqrt(num / den) : -1.0);
-    dnsj.set("urms_peak_rel", std::abs(les_urms - dns_urms) / dns_urms);
-    dnsj.set("uv_peak_rel", std::abs(les_uv - dns_uv) / dns_uv);
-    dnsj.set("urms_peak_les", les_urms);
-    dnsj.set("urms_peak_dns", dns_urms);
-    dnsj.set("uv_peak_les", les_uv);
-    dnsj.set("uv_peak_dns", dns_uv);
+    dnsj.set("u_plus_rel_l2", e.u_plus_rel_l2);
+    dnsj.set("urms_peak_rel", e.urms_peak_rel);
+    dnsj.set("uv_peak_rel", e.uv_peak_rel);
+    dnsj.set("urms_peak_les", e.urms_peak_les);
+    dnsj.set("urms_peak_dns", e.urms_peak_dns);
+    dnsj.set("uv_peak_les", e.uv_peak_les);
+    dnsj.set("uv_peak_dns", e.uv_peak_dns);
     summary.set("dns_compare", dnsj);
   }
   for (const auto& ph : flow.timers().phases()) timers.set(ph.name + "_s", ph.seconds);
