@@ -76,9 +76,9 @@ struct rebind_sgs<F<G, S0, Fo, T, Fft>, S> {
 template <class Fluid, class Grains, class Coupling = NoCoupling>
 class CoupledStepper {
  public:
-  static constexpr bool has_fluid = !std::is_same_v<Fluid, NoFluid>;
-  static constexpr bool has_grains = !std::is_same_v<Grains, NoGrains>;
-  static constexpr bool has_coupling = !std::is_same_v<Coupling, NoCoupling>;
+  static constexpr bool has_fluid = !std::is_same_v<Fluid, NoFluid>;           ///< Fluid is not NoFluid
+  static constexpr bool has_grains = !std::is_same_v<Grains, NoGrains>;        ///< Grains is not NoGrains
+  static constexpr bool has_coupling = !std::is_same_v<Coupling, NoCoupling>;  ///< Coupling is not NoCoupling
   static_assert(has_fluid || has_grains, "lesdem::CoupledStepper: a scene needs a fluid, grains, or both");
   static_assert(!has_coupling || (has_fluid && has_grains),
                 "lesdem::CoupledStepper<Fluid, Grains, Coupling>: a coupling needs both a fluid and grains "
@@ -87,22 +87,28 @@ class CoupledStepper {
                 "lesdem::CoupledStepper<Fluid, Grains, Coupling>: Coupling must be coupling::OneWay<...>, "
                 "coupling::TwoWay<...> or NoCoupling");
 
-  using fluid_type = Fluid;
-  using grains_type = Grains;
-  using coupling_type = Coupling;
+  using fluid_type = Fluid;        ///< the fluid part
+  using grains_type = Grains;      ///< the grain part
+  using coupling_type = Coupling;  ///< the coupling policy
+  /// coupling::Coupler<Coupling, Fluid, Grains>, or an empty placeholder with NoCoupling.
   using engine_type = typename detail::engine_of<Coupling, Fluid, Grains>::type;
 
   /// The same scene with one policy changed: `Barchan::with_contact<LinearSpringDashpot>`,
   /// `Barchan::with_sgs<fluid::sgs::Smagorinsky>`, `Barchan::with_coupling<OneWay<...>>`.
   template <class Contact>
   using with_contact = CoupledStepper<Fluid, typename detail::rebind_contact<Grains, Contact>::type, Coupling>;
+  /// The same scene with another subgrid model.
   template <class Sgs>
   using with_sgs = CoupledStepper<typename detail::rebind_sgs<Fluid, Sgs>::type, Grains, Coupling>;
+  /// The same scene with another coupling policy.
   template <class NewCoupling>
   using with_coupling = CoupledStepper<Fluid, Grains, NewCoupling>;
 
   /// \param fluid, grains each a value, or a callable returning one (for parts that
   ///        cannot be moved, e.g. a fluid owning FFT plans: `[&] { return Fluid(...); }`)
+  /// \param coupling the coupling policy and its parameters (validated by the Coupler)
+  /// \param cfg time steps; throws lesdem::Error outside the ranges of StepperConfig, or
+  ///        when a fixed fluid_dt is below dem_dt
   template <class FluidArg, class GrainsArg>
   CoupledStepper(FluidArg&& fluid, GrainsArg&& grains, Coupling coupling = {}, StepperConfig cfg = {})
       : fluid_(detail::make_part<Fluid>(std::forward<FluidArg>(fluid))),
@@ -119,19 +125,20 @@ class CoupledStepper {
   CoupledStepper(const CoupledStepper&) = delete;  // the engine refers to its parts
   CoupledStepper& operator=(const CoupledStepper&) = delete;
 
-  Fluid& fluid() requires has_fluid { return fluid_; }
-  const Fluid& fluid() const requires has_fluid { return fluid_; }
-  Grains& grains() requires has_grains { return grains_; }
-  const Grains& grains() const requires has_grains { return grains_; }
-  engine_type& coupling() requires has_coupling { return engine_; }
-  const StepperConfig& config() const { return cfg_; }
-  PhaseTimers& timers() { return timers_; }
+  Fluid& fluid() requires has_fluid { return fluid_; }                ///< the fluid solver
+  const Fluid& fluid() const requires has_fluid { return fluid_; }    ///< the fluid solver
+  Grains& grains() requires has_grains { return grains_; }            ///< the DEM system
+  const Grains& grains() const requires has_grains { return grains_; }  ///< the DEM system
+  engine_type& coupling() requires has_coupling { return engine_; }   ///< the Coupler
+  const StepperConfig& config() const { return cfg_; }                ///< the time-step settings
+  PhaseTimers& timers() { return timers_; }                           ///< wall time per phase
 
+  /// Simulated time, s (the fluid's when there is one, else the grains').
   double time() const {
     if constexpr (has_fluid) return fluid_.time();
     else return grains_.time();
   }
-  long long steps() const { return steps_; }
+  long long steps() const { return steps_; }  ///< step() calls so far
   /// DEM steps per fluid step in the last interval.
   int substeps() const { return substeps_; }
   /// The last interval's length, s.

@@ -11,20 +11,22 @@
 
 namespace lesdem {
 
+/// What run() returns.
 struct RunResult {
-  bool completed = true;
+  bool completed = true;  ///< t_end reached (false: a RunStopped ended the run)
   std::string reason;  ///< why the run stopped early (empty when completed)
-  long long steps = 0;
-  double time = 0;
+  long long steps = 0;  ///< steps of the stepper at the end
+  double time = 0;      ///< simulated time at the end, s
 };
 
 /// Calls f(sim) every `interval` seconds of simulated time (at the first step after each
 /// multiple of the interval), e.g. for output.
 template <class F>
 struct Every {
-  double interval;
-  F f;
-  double next = 0.0;
+  double interval;    ///< s, > 0
+  F f;                ///< the observer called
+  double next = 0.0;  ///< next simulated time at which f is due, s
+  /// Calls f(sim) when sim.time() has reached `next`, then advances `next`.
   template <class Sim>
   void operator()(Sim& sim) {
     if (sim.time() + 1e-12 >= next) {

@@ -28,8 +28,8 @@ struct SceneDescription {
   double fluid_dt = 0.0;              ///< fluid time step, s
   double dem_dt = 0.0;                ///< DEM time step, s
   bool grid_bound_void_fraction = false;  ///< true for Centre / Divided spreading
-  bool has_added_mass = false;
-  bool has_lift = false;
+  bool has_added_mass = false;       ///< AddedMass is among the forces
+  bool has_lift = false;             ///< SaffmanMeiLift is among the forces
 };
 
 /// The groups and the advice.
@@ -48,6 +48,7 @@ struct SceneAdvice {
   std::vector<std::string> notes;     ///< which effects matter
   std::vector<std::string> warnings;  ///< unsafe choices
 
+  /// The groups, notes and warnings as printable text.
   std::string str() const {
     std::ostringstream os;
     os.precision(3);

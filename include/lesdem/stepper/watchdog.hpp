@@ -16,9 +16,11 @@ namespace lesdem {
 /// Thrown by a watchdog: the run must stop; what() says why and where.
 class RunStopped : public Error {
  public:
+  /// `why`: what happened and where.
   explicit RunStopped(const std::string& why) : Error("lesdem: run stopped: " + why) {}
 };
 
+/// Limits of a Watchdog (all > 0).
 struct WatchdogLimits {
   double max_cfl = 1.0;              ///< stop when dt / stable_dt(CFL = 1) exceeds this
   double max_overlap_ratio = 0.05;   ///< stop when the largest overlap / diameter exceeds this
@@ -28,15 +30,17 @@ struct WatchdogLimits {
 /// Checks a CoupledStepper's state after a step; throws RunStopped with the location.
 class Watchdog {
  public:
+  /// Validates the limits (throws lesdem::Error when one is not positive).
   explicit Watchdog(WatchdogLimits lim = {}) : lim_(lim) {
     require_positive("watchdog.max_cfl", lim.max_cfl);
     require_positive("watchdog.max_overlap_ratio", lim.max_overlap_ratio);
     require_at_least("watchdog.every", lim.every, 1);
   }
 
-  double last_cfl() const { return cfl_; }
-  double last_overlap_ratio() const { return overlap_; }
+  double last_cfl() const { return cfl_; }                   ///< CFL of the last fluid check
+  double last_overlap_ratio() const { return overlap_; }     ///< overlap / diameter of the last grain check
 
+  /// The observer: checks the fluid and the grains every `every` steps.
   template <class Sim>
   void operator()(Sim& sim) {
     if (sim.steps() % lim_.every != 0) return;
@@ -44,6 +48,7 @@ class Watchdog {
     if constexpr (Sim::has_grains) check_grains(sim.grains(), sim.time());
   }
 
+  /// Throws RunStopped for a non-finite u, v, w or p, or a CFL above max_cfl (dt in s).
   template <class Fluid>
   void check_fluid(const Fluid& f, double dt, double t) {
     const auto& g = f.grid();
@@ -70,6 +75,8 @@ class Watchdog {
     }
   }
 
+  /// Throws RunStopped for a non-finite grain position or velocity, or an overlap above
+  /// max_overlap_ratio.
   template <class Grains>
   void check_grains(const Grains& gr, double t) {
     const auto& p = gr.particles();
