@@ -28,8 +28,8 @@ struct SceneDescription {
   double fluid_dt = 0.0;              ///< fluid time step, s
   double dem_dt = 0.0;                ///< DEM time step, s
   bool grid_bound_void_fraction = false;  ///< true for Centre / Divided spreading
-  bool has_added_mass = false;       ///< AddedMass is among the forces
-  bool has_lift = false;             ///< SaffmanMeiLift is among the forces
+  bool has_added_mass = false;       ///< set when the scene's forces include AddedMass
+  bool has_lift = false;             ///< set when the scene's forces include SaffmanMeiLift
 };
 
 /// The groups and the advice.
