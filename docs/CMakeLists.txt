@@ -1,28 +1,11 @@
 # SPDX-License-Identifier: MIT
-# API reference: `cmake --build <build> --target docs` runs Doxygen (Debian's `doxygen`) on the
-# headers whose public API is fully documented, with warnings as errors, into
-# <build>/docs/api/html. `docs-coverage` runs it on every header without failing and prints the
-# undocumented members (the to-do list for moving headers into LESDEM_DOCS_HEADERS).
-# Not part of the default build; .ci/run builds `docs` when doxygen is installed.
+# API reference: `cmake --build <build> --target docs` runs Doxygen (Debian's `doxygen`) on every
+# header under include/lesdem (detail/ folders and namespaces excluded), with warnings as
+# errors, into <build>/docs/api/html: a public type, member or parameter without its `///`
+# comment fails the build. `docs-coverage` runs the same without failing and leaves the list
+# in <build>/docs/coverage/warnings.log. Not part of the default build; .ci/run builds `docs`
+# when doxygen is installed.
 find_program(LESDEM_DOXYGEN doxygen)
-
-# Headers checked by `docs` (every public type, member and parameter documented). A header
-# joins this list once `docs-coverage` reports nothing for it.
-set(LESDEM_DOCS_HEADERS
-  lesdem/lesdem.hpp lesdem/core.hpp lesdem/grid.hpp lesdem/fluid.hpp lesdem/dem.hpp
-  lesdem/coupling.hpp lesdem/stepper.hpp lesdem/io.hpp lesdem/analysis.hpp
-  lesdem/core/constants.hpp lesdem/core/parallel.hpp lesdem/core/vec3.hpp
-  lesdem/grid/stretching/grid_stretching.hpp
-  lesdem/fluid/halo.hpp lesdem/fluid/forcing/flow_forcing.hpp lesdem/fluid/poisson/fft_backend.hpp
-  lesdem/fluid/sgs/subgrid_model.hpp
-  lesdem/dem/rolling/rolling_resistance.hpp lesdem/dem/time_step.hpp
-  lesdem/coupling/drag/drag_closure.hpp lesdem/coupling/drag/koch_hill.hpp
-  lesdem/coupling/drag/terminal_velocity.hpp lesdem/coupling/interpolation.hpp
-  lesdem/io/atomic_file.hpp
-  lesdem/stepper/describe.hpp)
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/lesdem/presets.hpp)
-  list(APPEND LESDEM_DOCS_HEADERS lesdem/presets.hpp)
-endif()
 
 if(NOT LESDEM_DOXYGEN)
   add_custom_target(docs
@@ -49,15 +32,12 @@ function(lesdem_docs_target name out warn_as_error)
     VERBATIM)
 endfunction()
 
-set(_checked "")
-foreach(h IN LISTS LESDEM_DOCS_HEADERS)
-  list(APPEND _checked ${PROJECT_SOURCE_DIR}/include/${h})
-endforeach()
-lesdem_docs_target(docs ${CMAKE_CURRENT_BINARY_DIR}/api FAIL_ON_WARNINGS ${_checked})
-
+# Every public header; internals under detail/ folders are not API (detail namespaces are
+# excluded by EXCLUDE_SYMBOLS in Doxyfile.in).
 file(GLOB_RECURSE _all CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/lesdem/*.hpp)
 list(FILTER _all EXCLUDE REGEX "/detail/")
+lesdem_docs_target(docs ${CMAKE_CURRENT_BINARY_DIR}/api FAIL_ON_WARNINGS ${_all})
 lesdem_docs_target(docs-coverage ${CMAKE_CURRENT_BINARY_DIR}/coverage NO ${_all})
 add_custom_command(TARGET docs-coverage POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E echo "undocumented public API (all headers): see ${CMAKE_CURRENT_BINARY_DIR}/coverage/warnings.log"
+  COMMAND ${CMAKE_COMMAND} -E echo "undocumented public API: see ${CMAKE_CURRENT_BINARY_DIR}/coverage/warnings.log"
   VERBATIM)
