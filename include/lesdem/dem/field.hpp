@@ -3,6 +3,7 @@
 // says its kind (3-vector or scalar of some type). Particles<Fields...> holds one
 // contiguous column per tag; kernels ask for columns by tag, never by position.
 #pragma once
+#include <concepts>
 #include <cstdint>
 #include <string_view>
 #include <type_traits>

@@ -4,8 +4,10 @@
 // CSV, checkpoints and watchdogs are observers. A watchdog's RunStopped ends the run
 // cleanly: on_stop (e.g. a final checkpoint) runs and the reason is returned.
 #pragma once
+#include <algorithm>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "lesdem/stepper/watchdog.hpp"
 
