@@ -53,6 +53,13 @@ if(LESDEM_WITH_FFTW)
   target_compile_definitions(lesdem INTERFACE LESDEM_HAS_FFTW3=1)
 endif()
 
+# Header-alone check: `all_verify_interface_header_sets` compiles every header of the file set
+# in its own translation unit (a missing #include fails there). Off by default; .ci/run uses it.
+option(LESDEM_VERIFY_HEADERS "Add all_verify_interface_header_sets (each header compiled alone)" OFF)
+if(LESDEM_VERIFY_HEADERS)
+  set_property(TARGET lesdem PROPERTY VERIFY_INTERFACE_HEADER_SETS ON)
+endif()
+
 add_feature_info(FFTW3 LESDEM_WITH_FFTW "FFTW3 backend for the pressure solver")
 add_feature_info(OpenMP LESDEM_WITH_OPENMP "OpenMP parallel loops")
 
