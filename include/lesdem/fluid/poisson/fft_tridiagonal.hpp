@@ -91,7 +91,7 @@ class FftTridiagonal {
   }
 
   // The three parts of solve(), public for benchmarks (the FFT share of a solve).
-  /// Step 1 of solve(): plane FFTs of every row of phi into the spectral buffer.
+  /// Step 1 of solve(): an (x, z) plane FFT of phi at every j, into the spectral buffer.
   void forward(const Field& phi) {
     fluid::detail::blocks("lesdem::fluid::poisson::fft_forward", ny_, work(), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       double* pl = plane_.data() + static_cast<std::ptrdiff_t>(t) * nx_ * nz_;
@@ -139,7 +139,7 @@ class FftTridiagonal {
       }
     });
   }
-  /// Step 3 of solve(): inverse plane FFTs from the spectral buffer into phi.
+  /// Step 3 of solve(): inverse (x, z) plane FFTs from the spectral buffer into phi.
   void backward(Field& phi) {
     fluid::detail::blocks("lesdem::fluid::poisson::fft_backward", ny_, work(), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       double* pl = plane_.data() + static_cast<std::ptrdiff_t>(t) * nx_ * nz_;
