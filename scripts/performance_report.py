@@ -109,7 +109,14 @@ def effects_table(out, reps):
 
 
 FLUID_TITLE = "## Fluid: resolution, SGS model and wall-normal diffusion"
-SGS_NAMES = {"none": "None (coarse DNS)", "smagorinsky": "Smagorinsky (Cs 0.17, van Driest)", "wale": "WALE (Cw 0.325)"}
+SGS_NAMES = {"none": "None (coarse DNS)", "smagorinsky": "Smagorinsky (Cs 0.17, van Driest)",
+             "smagorinsky-cs0.10": "Smagorinsky (Cs 0.10, van Driest)", "wale": "WALE (Cw 0.325)"}
+
+
+def sgs_key(r):
+    """The row's SGS model with its constant where it is not the default."""
+    cs = r.get("cs", 0.17)
+    return r["sgs"] if r["sgs"] != "smagorinsky" or abs(cs - 0.17) < 1e-9 else f"smagorinsky-cs{cs:.2f}"
 
 
 def fluid_rows(out):
@@ -132,7 +139,7 @@ def fluid_plot(out):
     except ImportError:
         print("performance_report: matplotlib missing, fluid plot skipped")
         return None
-    markers = {"none": "o", "smagorinsky": "s", "wale": "^"}
+    markers = {"none": "o", "smagorinsky": "s", "smagorinsky-cs0.10": "D", "wale": "^"}
     grids = sorted({(r["nx"], r["ny"], r["nz"]) for r in rows}, key=lambda g: g[0] * g[1] * g[2])
     colours = dict(zip(grids, ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
@@ -147,12 +154,14 @@ def fluid_plot(out):
                 expl = r["wall_normal_diffusion"] == "explicit"
                 lo, hi = min(r[halves]), max(r[halves])
                 ax.errorbar([r["s_per_T"]], [r[key]], yerr=[[max(r[key] - lo, 0)], [max(hi - r[key], 0)]],
-                            marker=markers[r["sgs"]], color=colours[g], mfc="none" if expl else colours[g], ms=7, capsize=2)
+                            marker=markers[sgs_key(r)], color=colours[g], mfc="none" if expl else colours[g], ms=7, capsize=2)
                 if expl:
                     ax.annotate("explicit", (r["s_per_T"], r[key]), fontsize=7, xytext=(4, 4), textcoords="offset points")
         ax.set_xscale("log"), ax.set_yscale("log")
         ax.set_xlabel("wall s per delta/u_tau (1 core)"), ax.set_ylabel(label)
     for sgs, m in markers.items():
+        if not any(sgs_key(r) == sgs for r in rows):
+            continue
         axes[1].plot([], [], m, color="k", label=SGS_NAMES[sgs])
     axes[1].plot([], [], "^", color="k", mfc="none", label="WALE, explicit y-diffusion")
     axes[0].legend(fontsize=7, title="grid (lines: Crank-Nicolson)", title_fontsize=7)
@@ -191,10 +200,10 @@ def fluid_section(out):
         g = f"{r['nx']}x{r['ny']}x{r['nz']}"
         y = "explicit" if r["wall_normal_diffusion"] == "explicit" else "Crank-Nicolson"
         if not r["ok"]:
-            s.append(f"| {g} | {r['sgs']} | {y} | failed: {r.get('failure', '')} |||||||||")
+            s.append(f"| {g} | {SGS_NAMES[sgs_key(r)]} | {y} | failed: {r.get('failure', '')} |||||||||")
             continue
         h, u = r["u_plus_rel_l2_halves"], r["urms_peak_rel_halves"]
-        s.append(f"| {g} ({r['dx_plus']:.0f}, {r['dz_plus']:.0f}, {r['dy_centre_plus']:.1f}) | {SGS_NAMES[r['sgs']]} | {y} "
+        s.append(f"| {g} ({r['dx_plus']:.0f}, {r['dz_plus']:.0f}, {r['dy_centre_plus']:.1f}) | {SGS_NAMES[sgs_key(r)]} | {y} "
                  f"| {r['re_tau']:.1f} | {r['u_plus_rel_l2']:.3f} [{h[0]:.3f}, {h[1]:.3f}] "
                  f"| {r['urms_peak_rel']:.3f} [{u[0]:.3f}, {u[1]:.3f}] | {r['uv_peak_rel']:.3f} "
                  f"| {r['dt_plus_mean']:.3f} ({100 * r['viscous_bound_fraction']:.0f} %) | {r['steps']} "
@@ -202,21 +211,37 @@ def fluid_section(out):
                  f"| {r['load_average_start']:.1f}-{r['load_average_end']:.1f} |")
     s.append(f"\nTotal: {sum(r['wall_s'] for r in rows):.0f} wall s for {len(rows)} runs.\n")
     cmp = []
+    ab_path = os.path.join(out, "fluid_step_ab.json")
+    ab = json.load(open(ab_path))["rows"] if os.path.exists(ab_path) else {}
     for r in ok:
         if r["wall_normal_diffusion"] != "explicit":
             continue
-        c = next((q for q in ok if (q["nx"], q["ny"], q["nz"], q["sgs"]) == (r["nx"], r["ny"], r["nz"], r["sgs"])
+        g = (r["nx"], r["ny"], r["nz"])
+        c = next((q for q in ok if (q["nx"], q["ny"], q["nz"]) == g and sgs_key(q) == sgs_key(r)
                   and q["wall_normal_diffusion"] != "explicit"), None)
-        if c:
-            cmp.append(f"- {r['nx']}x{r['ny']}x{r['nz']}, {SGS_NAMES[r['sgs']]}: explicit mean dt+ {r['dt_plus_mean']:.3f} "
-                       f"(viscous limit binding on {100 * r['viscous_bound_fraction']:.0f} % of steps) vs Crank-Nicolson "
-                       f"{c['dt_plus_mean']:.3f} (viscous limit binding on {100 * c['viscous_bound_fraction']:.0f} %): "
-                       f"{c['dt_plus_mean'] / r['dt_plus_mean']:.2f}x larger step; s/step {r['s_per_step_median']:.4f} vs "
-                       f"{c['s_per_step_median']:.4f} (the tridiagonal solves cost "
-                       f"{100 * (c['s_per_step_median'] / r['s_per_step_median'] - 1):+.0f} %); wall s per delta/u_tau "
-                       f"{r['s_per_T']:.1f} vs {c['s_per_T']:.1f} ({r['s_per_T'] / c['s_per_T']:.2f}x); U+ L2 "
-                       f"{r['u_plus_rel_l2']:.3f} vs {c['u_plus_rel_l2']:.3f}, u_rms+ peak {r['urms_peak_rel']:.3f} vs "
-                       f"{c['urms_peak_rel']:.3f}.")
+        if not c:
+            continue
+        line = (f"- {g[0]}x{g[1]}x{g[2]}, {SGS_NAMES[sgs_key(r)]}: explicit mean dt+ {r['dt_plus_mean']:.3f} "
+                f"(viscous limit binding on {100 * r['viscous_bound_fraction']:.0f} % of steps) vs Crank-Nicolson "
+                f"{c['dt_plus_mean']:.3f} (viscous limit binding on {100 * c['viscous_bound_fraction']:.0f} %): a "
+                f"{c['dt_plus_mean'] / r['dt_plus_mean']:.2f}x larger step under Crank-Nicolson. In these runs "
+                f"s/step {r['s_per_step_median']:.4f} vs {c['s_per_step_median']:.4f} and wall s per delta/u_tau "
+                f"{r['s_per_T']:.1f} vs {c['s_per_T']:.1f} (explicit / Crank-Nicolson {r['s_per_T'] / c['s_per_T']:.2f}x, "
+                f"under the drifting load)")
+        k = f"{g[0]}x{g[1]}x{g[2]}"
+        if k in ab:
+            a_ = ab[k]
+            te = a_["s_per_step_explicit"] * r["steps"] / r["simulated_T"]
+            tc = a_["s_per_step_cn"] * c["steps"] / c["simulated_T"]
+            line += (f"; with the interleaved per-step costs ({a_['s_per_step_explicit']:.4f} s explicit, "
+                     f"{a_['s_per_step_cn']:.4f} s Crank-Nicolson, which costs "
+                     f"{100 * (a_['ratio_cn_over_explicit'] - 1):.0f} % more per step for its tridiagonal y-solves; "
+                     f"median of {a_['rounds']} rounds of "
+                     f"{a_['steps_per_round']} steps) the cost per delta/u_tau is {te:.1f} vs {tc:.1f} s: "
+                     f"**{te / tc:.2f}x** in favour of {'Crank-Nicolson' if te > tc else 'explicit'}")
+        line += (f". Errors: U+ L2 {r['u_plus_rel_l2']:.3f} vs {c['u_plus_rel_l2']:.3f}, u_rms+ peak "
+                 f"{r['urms_peak_rel']:.3f} vs {c['urms_peak_rel']:.3f} (within the averaging spread).")
+        cmp.append(line)
     if cmp:
         s.append("Explicit vs Crank-Nicolson wall-normal diffusion (same grid, same SGS, same start; dt = 0.8 x the "
                  "smaller of the advective and the explicit viscous limit, the latter without 1/dy^2 under "

@@ -6,10 +6,12 @@
 // the spread between the two halves of the averaging window estimates the averaging error.
 // Cost: wall seconds per step (median over the run) times steps per delta/u_tau, 1 thread.
 // Prints markdown, writes fluid_accuracy.csv and fluid_accuracy.json (rewritten after every
-// case, so a cut-off study keeps its finished rows).
+// case, so a cut-off study keeps its finished rows) and fluid_step_ab.json (the per-step cost
+// of the two y-diffusion treatments, measured interleaved to cancel the load's drift).
+// Labels for the filter: <nx>x<ny>x<nz>-<sgs>[-explicit], ab-<nx>x<ny>x<nz>.
 //   lesdem_study_fluid_accuracy [full|quick] [spinup_T average_T] [case,case,...]
-// (T = delta/u_tau; full: 3 resolutions x 3 SGS + explicit WALE on the two coarser grids,
-// 5 + 5 T; quick: the coarsest grid only, 2 + 1 T).
+// (T = delta/u_tau; full: 3 resolutions x {None, Smagorinsky Cs 0.17 and 0.10, WALE} + explicit
+// WALE on the two coarser grids, 5 + 5 T; quick: the coarsest grid, Cs 0.17 only, 2 + 1 T).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +45,7 @@ struct Case {
   int nx, ny, nz;
   std::string sgs;  // none | smagorinsky | wale
   bool implicit_y;
+  double cs = 0.17;  // Smagorinsky constant (sgs = smagorinsky only)
 };
 
 struct Row {
@@ -120,10 +123,60 @@ void run(Row& r, Sgs sgs, double spinup_T, double average_T, const ld::examples:
   r.ok = true;
 }
 
+// Per-step cost of Crank-Nicolson vs explicit y-diffusion (WALE), measured interleaved so that
+// the machine's load drifts over both alike: rounds of `steps` steps of one, then the other,
+// each from the same vortex-pair start at its own dt; medians over the rounds.
+struct AbTiming {
+  int nx, ny, nz, rounds, steps;
+  double s_cn = 0, s_explicit = 0, load_start = 0, load_end = 0;
+};
+
+AbTiming ab_timing(int nx, int ny, int nz, int rounds = 11, int steps = 20) {
+  AbTiming a{nx, ny, nz, rounds, steps};
+  a.load_start = load_average();
+  const double ub = 15.68 * u_tau;
+  auto make = [&]<class Scheme>(Scheme) {
+    Grid grid(2.0 * M_PI * delta, 2.0 * delta, M_PI * delta, nx, ny, nz, ld::grid::GeometricStretching{1.0, 0.9 * nu / u_tau});
+    fl::ChannelFlow<Grid, fl::sgs::Wale, fl::forcing::ConstantFlowRate, Scheme> f(grid, fl::FluidProperties{1000.0, nu},
+                                                                                   fl::sgs::Wale{0.325}, fl::forcing::ConstantFlowRate{ub});
+    f.set_turbulent(ub, u_tau, 0.25, 12345);
+    return f;
+  };
+  auto cn = make(Implicit{});
+  auto ex = make(Explicit{});
+  auto advance = [&](auto& f) {
+    const double w0 = ld::wall_seconds();
+    for (int n = 0; n < steps; ++n) f.step(cfl * f.stable_dt(1.0));
+    return (ld::wall_seconds() - w0) / steps;
+  };
+  advance(cn), advance(ex);  // warm-up round
+  std::vector<double> tc, te;
+  for (int r = 0; r < rounds; ++r) tc.push_back(advance(cn)), te.push_back(advance(ex));
+  a.s_cn = ld::examples::median_of(tc);
+  a.s_explicit = ld::examples::median_of(te);
+  a.load_end = load_average();
+  return a;
+}
+
+void write_ab(const std::vector<AbTiming>& ab) {
+  ld::io::JsonObject o, rows;
+  o.set("machine", cpu_model()).set("threads", 1).set("what", "wall s per WALE step, Crank-Nicolson vs explicit y-diffusion, "
+                                                            "interleaved rounds, median over rounds");
+  for (const auto& a : ab) {
+    ld::io::JsonObject r;
+    r.set("nx", a.nx).set("ny", a.ny).set("nz", a.nz).set("rounds", a.rounds).set("steps_per_round", a.steps);
+    r.set("s_per_step_cn", a.s_cn).set("s_per_step_explicit", a.s_explicit).set("ratio_cn_over_explicit", a.s_cn / a.s_explicit);
+    r.set("load_average_start", a.load_start).set("load_average_end", a.load_end);
+    rows.set(std::to_string(a.nx) + "x" + std::to_string(a.ny) + "x" + std::to_string(a.nz), r);
+  }
+  o.set("rows", rows);
+  ld::io::write_text_atomically("fluid_step_ab.json", o.str() + "\n");
+}
+
 int sgs_code(const std::string& s) { return s == "none" ? 0 : s == "smagorinsky" ? 1 : 2; }
 
 void write_outputs(const std::vector<Row>& rows, const std::string& mode, double spinup_T, double average_T) {
-  ld::io::CsvTable csv({"nx", "ny", "nz", "cells", "sgs", "implicit_y", "ok", "steps", "simulated_T", "dt_plus_mean",
+  ld::io::CsvTable csv({"nx", "ny", "nz", "cells", "sgs", "cs", "implicit_y", "ok", "steps", "simulated_T", "dt_plus_mean",
                         "viscous_bound_fraction", "s_per_step_median", "s_per_T", "wall_s", "re_tau", "dx_plus", "dz_plus",
                         "dy_centre_plus", "u_plus_rel_l2", "urms_peak_rel", "uv_peak_rel", "u_plus_rel_l2_half1",
                         "u_plus_rel_l2_half2", "urms_peak_rel_half1", "urms_peak_rel_half2", "re_tau_half1", "re_tau_half2",
@@ -131,7 +184,8 @@ void write_outputs(const std::vector<Row>& rows, const std::string& mode, double
   ld::io::JsonObject by_label;
   for (const auto& r : rows) {
     const double cells = static_cast<double>(r.c.nx) * r.c.ny * r.c.nz;
-    csv.add_row({double(r.c.nx), double(r.c.ny), double(r.c.nz), cells, double(sgs_code(r.c.sgs)), r.c.implicit_y ? 1.0 : 0.0,
+    const double cs = r.c.sgs == "smagorinsky" ? r.c.cs : 0.0;
+    csv.add_row({double(r.c.nx), double(r.c.ny), double(r.c.nz), cells, double(sgs_code(r.c.sgs)), cs, r.c.implicit_y ? 1.0 : 0.0,
                  r.ok ? 1.0 : 0.0, double(r.steps), r.sim_T, r.dt_plus_mean, r.viscous_bound, r.s_per_step, r.s_per_T, r.wall_s,
                  r.re_tau, r.dx_plus, r.dz_plus, r.dyc_plus, r.e.u_plus_rel_l2, r.e.urms_peak_rel, r.e.uv_peak_rel,
                  r.h[0].u_plus_rel_l2, r.h[1].u_plus_rel_l2, r.h[0].urms_peak_rel, r.h[1].urms_peak_rel, r.re_tau_half[0],
@@ -185,6 +239,8 @@ int main(int argc, char** argv) {
   for (int k = 0; k < (quick ? 1 : 3); ++k) {
     const std::string g = std::to_string(res[k][0]) + "x" + std::to_string(res[k][1]) + "x" + std::to_string(res[k][2]);
     for (const char* s : {"none", "smagorinsky", "wale"}) cases.push_back({g + "-" + s, res[k][0], res[k][1], res[k][2], s, true});
+    // Cs = 0.17 is the textbook isotropic value; channel LES usually takes ~0.1 with van Driest damping.
+    if (!quick) cases.insert(cases.end() - 1, {g + "-smagorinsky-cs0.10", res[k][0], res[k][1], res[k][2], "smagorinsky", true, 0.10});
     if (k < 2) cases.push_back({g + "-wale-explicit", res[k][0], res[k][1], res[k][2], "wale", false});
   }
   const auto dns = ld::examples::load_channel_dns(LESDEM_CHANNEL_DNS_DIR, 180.0);
@@ -192,12 +248,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "study_fluid_accuracy: DNS profiles not found in %s\n", LESDEM_CHANNEL_DNS_DIR);
     return 1;
   }
-  std::printf("### Resolution x SGS model, explicit vs Crank-Nicolson (Re_tau = 180 channel vs MKM chan180)\n\n"
-              "| case | SGS | wall-normal diffusion | Re_tau | U+ rel. L2 (halves) | u_rms+ peak err (halves) | -u'v'+ peak err | "
-              "dt+ (viscous-bound steps) | s/step (median) | wall s per delta/u_tau | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Row> rows;
+  const char* table_header =
+      "### Resolution x SGS model, explicit vs Crank-Nicolson (Re_tau = 180 channel vs MKM chan180)\n\n"
+      "| case | SGS | wall-normal diffusion | Re_tau | U+ rel. L2 (halves) | u_rms+ peak err (halves) | -u'v'+ peak err | "
+      "dt+ (viscous-bound steps) | s/step (median) | wall s per delta/u_tau | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
     if (!only.empty() && !only.count(c.label)) continue;
+    if (rows.empty()) std::printf("%s", table_header);
     Row r;
     r.c = c;
     r.load_start = load_average();
@@ -205,24 +263,40 @@ int main(int argc, char** argv) {
     try {
       if (!c.implicit_y) run<fl::sgs::Wale, Explicit>(r, fl::sgs::Wale{0.325}, spinup_T, average_T, dns);
       else if (c.sgs == "none") run<fl::sgs::None, Implicit>(r, fl::sgs::None{}, spinup_T, average_T, dns);
-      else if (c.sgs == "smagorinsky") run<fl::sgs::Smagorinsky, Implicit>(r, fl::sgs::Smagorinsky{0.17}, spinup_T, average_T, dns);
+      else if (c.sgs == "smagorinsky") run<fl::sgs::Smagorinsky, Implicit>(r, fl::sgs::Smagorinsky{c.cs}, spinup_T, average_T, dns);
       else run<fl::sgs::Wale, Implicit>(r, fl::sgs::Wale{0.325}, spinup_T, average_T, dns);
     } catch (const std::exception& ex) {
       r.failure = ex.what();
     }
     r.load_end = load_average();
     rows.push_back(r);
-    write_outputs(rows, mode, spinup_T, average_T);
+    write_outputs(rows, mode, spinup_T, average_T);  // after every case: a cut-off study keeps its rows
     if (!r.ok) {
       std::printf("| %dx%dx%d | %s | %s | failed: %s |||||||\n", c.nx, c.ny, c.nz, c.sgs.c_str(), c.implicit_y ? "CN" : "explicit",
                   r.failure.c_str());
       continue;
     }
-    std::printf("| %dx%dx%d | %s | %s | %.1f | %.3f (%.3f, %.3f) | %.3f (%.3f, %.3f) | %.3f | %.3f (%.0f %%) | %.4f | %.1f | %.0f |\n",
-                c.nx, c.ny, c.nz, c.sgs.c_str(), c.implicit_y ? "CN" : "explicit", r.re_tau, r.e.u_plus_rel_l2, r.h[0].u_plus_rel_l2,
+    std::printf("| %dx%dx%d | %s%s | %s | %.1f | %.3f (%.3f, %.3f) | %.3f (%.3f, %.3f) | %.3f | %.3f (%.0f %%) | %.4f | %.1f | %.0f |\n",
+                c.nx, c.ny, c.nz, c.sgs.c_str(), c.cs != 0.17 ? " (Cs 0.10)" : "", c.implicit_y ? "CN" : "explicit", r.re_tau,
+                r.e.u_plus_rel_l2, r.h[0].u_plus_rel_l2,
                 r.h[1].u_plus_rel_l2, r.e.urms_peak_rel, r.h[0].urms_peak_rel, r.h[1].urms_peak_rel, r.e.uv_peak_rel, r.dt_plus_mean,
                 100.0 * r.viscous_bound, r.s_per_step, r.s_per_T, r.wall_s);
     std::fflush(stdout);
+  }
+  // Interleaved per-step cost of the two y-diffusion treatments on the grids compared above.
+  std::vector<AbTiming> ab;
+  for (int k = 0; k < (quick ? 1 : 2); ++k) {
+    const std::string label = "ab-" + std::to_string(res[k][0]) + "x" + std::to_string(res[k][1]) + "x" + std::to_string(res[k][2]);
+    if (!only.empty() && !only.count(label)) continue;
+    std::fprintf(stderr, "study_fluid_accuracy: %s ...\n", label.c_str());
+    ab.push_back(ab_timing(res[k][0], res[k][1], res[k][2]));
+  }
+  if (!ab.empty()) {
+    write_ab(ab);
+    std::printf("\n### Per-step cost, Crank-Nicolson vs explicit y-diffusion (WALE, interleaved rounds, median)\n\n"
+                "| grid | s/step CN | s/step explicit | ratio |\n|---|---|---|---|\n");
+    for (const auto& a : ab)
+      std::printf("| %dx%dx%d | %.4f | %.4f | %.2f |\n", a.nx, a.ny, a.nz, a.s_cn, a.s_explicit, a.s_cn / a.s_explicit);
   }
   return 0;
 }
