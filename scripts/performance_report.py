@@ -166,7 +166,7 @@ def fluid_plot(out):
     axes[1].plot([], [], "^", color="k", mfc="none", label="WALE, explicit y-diffusion")
     axes[0].legend(fontsize=7, title="grid (lines: Crank-Nicolson)", title_fontsize=7)
     axes[1].legend(fontsize=7)
-    fig.suptitle("Re_tau = 180 channel vs MKM DNS: error vs cost (bars: the two halves of the average)", fontsize=9)
+    fig.suptitle("Re_tau = 180 channel vs MKM DNS: error vs cost (bars: range of the whole-window and the two half-window values)", fontsize=9)
     fig.tight_layout(), fig.savefig(os.path.join(out, "fluid_accuracy.png"), dpi=120), plt.close(fig)
     return "fluid_accuracy.png"
 

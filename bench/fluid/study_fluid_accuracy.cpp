@@ -192,6 +192,7 @@ void write_outputs(const std::vector<Row>& rows, const std::string& mode, double
                  r.re_tau_half[1], r.load_start, r.load_end});
     ld::io::JsonObject o;
     o.set("label", r.c.label).set("nx", r.c.nx).set("ny", r.c.ny).set("nz", r.c.nz).set("sgs", r.c.sgs);
+    if (r.c.sgs == "smagorinsky") o.set("cs", r.c.cs);
     o.set("wall_normal_diffusion", r.c.implicit_y ? "crank-nicolson" : "explicit").set("ok", r.ok);
     if (!r.ok) o.set("failure", r.failure);
     o.set("steps", r.steps).set("simulated_T", r.sim_T).set("dt_plus_mean", r.dt_plus_mean);
