@@ -37,6 +37,11 @@ target_compile_features(lesdem INTERFACE cxx_std_20)
 file(GLOB_RECURSE _lesdem_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/lesdem/*.hpp)
 target_sources(lesdem INTERFACE FILE_SET HEADERS BASE_DIRS include FILES ${_lesdem_headers})
 target_link_libraries(lesdem INTERFACE Eigen3::Eigen)
+# The contact kernels vectorise across contacts (core/simd.hpp): GCC and Clang vectorise sqrt
+# only when it need not set errno (no numerical code reads it), and Eigen's own 2-wide code
+# for 3-vectors would block vectorising the loop around them.
+target_compile_options(lesdem INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-fno-math-errno>)
+target_compile_definitions(lesdem INTERFACE EIGEN_UNALIGNED_VECTORIZE=0)
 
 if(LESDEM_WITH_OPENMP)
   if(NOT OpenMP_CXX_FOUND)

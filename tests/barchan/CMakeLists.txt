@@ -6,12 +6,17 @@ target_include_directories(lesdem_tests_barchan PRIVATE ${PROJECT_SOURCE_DIR}/ex
 
 if(TARGET lesdem-barchan)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/barchan_smoke)
+  # Start from an empty directory: the example reuses a spin-up field it finds there, and one
+  # left by an earlier build would make the straight and resumed runs below differ.
+  add_test(NAME example.barchan.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${_out})
+  set_tests_properties(example.barchan.clean PROPERTIES LABELS barchan FIXTURES_SETUP barchan_clean_out)
   add_test(NAME example.barchan.smoke
            COMMAND lesdem-barchan --preset smoke --out ${_out} --threads 1 --quiet --set spinup_from=)
   add_test(NAME example.barchan.outputs
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:lesdem-barchan> -DOUT=${_out}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_barchan_smoke.cmake)
   set_tests_properties(example.barchan.smoke example.barchan.outputs PROPERTIES LABELS barchan)
+  set_tests_properties(example.barchan.smoke PROPERTIES FIXTURES_REQUIRED barchan_clean_out)
   set_tests_properties(example.barchan.outputs PROPERTIES DEPENDS example.barchan.smoke)
   add_test(NAME example.barchan.bad_input COMMAND lesdem-barchan --preset smoke --set pile_radius=-1 --out ${_out}_bad --quiet)
   set_tests_properties(example.barchan.bad_input PROPERTIES LABELS barchan WILL_FAIL TRUE)

@@ -184,7 +184,7 @@ TEST_CASE("External drag is implicit: exact discrete relaxation, stable at k dt 
       expect *= factor * factor;
       const Vec3 v = s.particles().get<Velocity>(0);
       CHECK((v - ext.u - expect).norm() <= 1e-13 * v0.norm());
-      CHECK((v - ext.u).norm() <= prev);  // monotone, no overshoot even for k dt >> 1
+      CHECK((v - ext.u).norm() <= prev + 1e-15 * v0.norm());  // monotone (to round-off), no overshoot even for k dt >> 1
       prev = (v - ext.u).norm();
     }
     // The impulse handed to the fluid is exactly the momentum the grain gained from drag.

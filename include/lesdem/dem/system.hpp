@@ -20,6 +20,7 @@
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/parallel.hpp"
+#include "lesdem/core/simd.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/domain.hpp"
@@ -75,14 +76,21 @@ class System {
   static_assert(!Rolling::enabled || Rotation::enabled, "lesdem::dem::System: rolling resistance needs rotation::Free");
 
  public:
-  using contact_type = Contact;
-  using rolling_type = Rolling;
-  using rotation_type = Rotation;
-  using history_type = typename Contact::history_type;
+  using contact_type = Contact;    ///< the contact law
+  using rolling_type = Rolling;    ///< the rolling-resistance policy
+  using rotation_type = Rotation;  ///< rotation::Free or rotation::None
+  using history_type = typename Contact::history_type;  ///< per-contact memory of the law
+  /// True when grains carry angular velocity and torque.
   static constexpr bool has_rotation = Rotation::enabled;
+  /// True when the law keeps a per-contact history (an empty history type is not stored).
   static constexpr bool has_history = !std::is_empty_v<history_type>;
+  /// The grains' SoA storage (omega, torque and inertia only with rotation).
   using particles_type = typename detail::grain_store<has_rotation>::type;
 
+  /// A scene with no grains yet. Throws lesdem::Error on an invalid law, rolling policy or
+  /// configuration (each parameter named with its accepted range).
+  /// \param law contact law (validated here)  \param cfg domain, walls, outflow, gravity, ...
+  /// \param rolling rolling-resistance policy (validated here)
   explicit System(Contact law = {}, SystemConfig cfg = {}, Rolling rolling = {})
       : law_(law.validated()), rolling_(rolling.validated()), cfg_(std::move(cfg)) {
     cfg_.domain.validate();
@@ -99,30 +107,32 @@ class System {
     require_in_range("dem.dt_safety", cfg_.dt_safety, 0.0, 1.0, {false, true});
   }
 
-  particles_type& particles() { return p_; }
-  const particles_type& particles() const { return p_; }
-  std::size_t size() const { return p_.size(); }
-  double time() const { return time_; }
-  long long steps() const { return steps_; }
-  const Contact& law() const { return law_; }
-  const SystemConfig& config() const { return cfg_; }
-  const NeighborList& neighbor_list() const { return list_; }
-  const OutflowRecord& outflow() const { return outflow_; }
+  particles_type& particles() { return p_; }              ///< the grains (storage order)
+  const particles_type& particles() const { return p_; }  ///< the grains (storage order)
+  std::size_t size() const { return p_.size(); }          ///< number of grains
+  double time() const { return time_; }                   ///< simulated time, s
+  long long steps() const { return steps_; }              ///< steps taken
+  const Contact& law() const { return law_; }             ///< the validated contact law
+  const SystemConfig& config() const { return cfg_; }     ///< the validated configuration
+  const NeighborList& neighbor_list() const { return list_; }  ///< the Verlet list of the last build
+  const OutflowRecord& outflow() const { return outflow_; }    ///< grains removed by the outflow face
   const Vec3& gravity() const { return cfg_.gravity; }  ///< m/s^2
-  void set_gravity(const Vec3& g) { cfg_.gravity = g; }
+  void set_gravity(const Vec3& g) { cfg_.gravity = g; }  ///< sets gravity, m/s^2 (e.g. buoyant weight)
   /// Verlet skin in use, m (fixed at the first neighbour build).
   double skin() const { return skin_; }
-  long long rebuild_count() const { return rebuilds_; }
+  long long rebuild_count() const { return rebuilds_; }  ///< neighbour-list builds so far
   /// Grain-grain contacts (overlapping pairs) at the last force evaluation.
   std::size_t contact_count() const { return contacts_; }
   /// True when the last step removed or re-sorted grains; then permutation()[k] = old index of k.
   bool reordered() const { return reordered_; }
-  const std::vector<std::size_t>& permutation() const { return perm_; }
+  const std::vector<std::size_t>& permutation() const { return perm_; }  ///< see reordered()
   /// Bytes held by per-contact histories (0 for a law with an empty history_type).
   std::size_t history_bytes() const { return (hist_.capacity() + wall_hist_.capacity()) * sizeof(history_type) * has_history; }
 
   /// Adds a sphere; returns its storage index (valid until the next step that reorders).
   /// \param x centre, m  \param radius m (> 0)  \param density kg/m^3 (> 0)
+  /// \param v velocity, m/s  \param omega angular velocity, rad/s (ignored without rotation)
+  /// \param material material index (kept with the grain; the law is the same for all)
   std::size_t add_grain(const Vec3& x, double radius, double density, const Vec3& v = Vec3::Zero(),
                         const Vec3& omega = Vec3::Zero(), std::uint16_t material = 0) {
     require_positive("dem.grain.radius", radius);
@@ -169,6 +179,7 @@ class System {
                   "<= " + lesdem::detail::to_text(stable_dt()) + " s (dt_safety x critical time of the contact law; set allow_unsafe_dt to override)");
   }
 
+  /// One velocity-Verlet step of dt seconds with no external forcing.
   void step(double dt) {
     NoExternal none;
     step(dt, none);
@@ -482,85 +493,125 @@ class System {
     });
   }
 
+  /// Touching pairs found by a scan of the list, then evaluated by one vectorised loop and
+  /// added to the grains by a scalar one. In a dense bed about half the entries touch, at
+  /// random: the scan is branch-free (every entry is written to the next slot, which only
+  /// advances when it touches) because a mispredicted branch per entry cost more than the law.
+  struct PairBatch {
+    static constexpr int capacity = 64;
+    alignas(64) std::uint32_t i[capacity + 1], j[capacity + 1], k[capacity + 1];
+    alignas(64) double d[3][capacity + 1], r2[capacity + 1];
+    alignas(64) double f[3][capacity], ti[3][capacity], tj[3][capacity];
+    history_type h[capacity + 1];  // copied in and out by the scalar passes, so that the
+                                   // vectorised loop sees plain strided members
+  };
+
+  /// Contact forces of list rows [b, e) added to F (and torques to T); nc += touching pairs.
   void pair_rows(std::size_t b, std::size_t e, double* F, double* T, std::size_t& nc) {
     const double* x = p_.template data<field::Position>();
-    const double* v = p_.template data<field::Velocity>();
     const double* rad = p_.template data<field::Radius>();
-    const double* mass = p_.template data<field::Mass>();
-    const double* w = nullptr;
-    const double* inertia = nullptr;
-    if constexpr (has_rotation) {
-      w = p_.template data<field::Omega>();
-      inertia = p_.template data<field::Inertia>();
-    }
     const std::uint32_t* off = list_.offsets();
     const std::uint32_t* nb = list_.neighbors();
     const std::uint8_t* img = list_.images();
     const auto& sh = list_.shifts();
-    history_type* hist = nullptr;
+    [[maybe_unused]] history_type* hist = nullptr;
     if constexpr (has_history) hist = hist_.data();
-    const Contact law = law_;
-    const double dt = dt_;
+    PairBatch batch;
+    int q = 0;
     std::size_t count = 0;
     for (std::size_t i = b; i < e; ++i) {
-      const Vec3 xi(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-      const Vec3 vi(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-      const double ri = rad[i], mi = mass[i];
-      Vec3 wi = Vec3::Zero();
-      if constexpr (has_rotation) wi = Vec3(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
-      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2], ri = rad[i];
       for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
         const std::size_t j = nb[k];
-        const Vec3 d = xi - Eigen::Map<const Vec3>(x + 3 * j) + sh[img[k]];
-        const double r2 = d.squaredNorm(), rj = rad[j], rs = ri + rj;
-        if (r2 >= rs * rs) {
-          if constexpr (has_history)
-            if (hist[k].active()) hist[k].reset();  // read-mostly: most pairs are not touching
-          continue;
+        const Vec3& s = sh[img[k]];
+        const double d0 = xi0 - x[3 * j] + s[0], d1 = xi1 - x[3 * j + 1] + s[1], d2 = xi2 - x[3 * j + 2] + s[2];
+        const double r2 = d0 * d0 + d1 * d1 + d2 * d2, rs = ri + rad[j];
+        batch.i[q] = static_cast<std::uint32_t>(i), batch.j[q] = static_cast<std::uint32_t>(j), batch.k[q] = k;
+        batch.d[0][q] = d0, batch.d[1][q] = d1, batch.d[2][q] = d2, batch.r2[q] = r2;
+        if constexpr (has_history) {  // a pair that does not touch forgets; one that does
+          batch.h[q] = hist[k];       // gets its history back from the batch
+          hist[k].reset();
         }
-        ++count;
-        const double dist = std::sqrt(r2);
-        ContactPoint cp;
-        cp.normal = d * (1.0 / dist);
-        cp.overlap = rs - dist;
-        cp.r_eff = ri * rj / rs;
-        const double mj = mass[j];
-        cp.m_eff = mi * mj / (mi + mj);
-        cp.dt = dt;
-        const Vec3& n = cp.normal;
-        Vec3 vr = vi - Eigen::Map<const Vec3>(v + 3 * j);
-        cp.vn = vr.dot(n);
-        [[maybe_unused]] double ai = 0.0, aj = 0.0;
-        [[maybe_unused]] Vec3 wj;
-        if constexpr (has_rotation) {
-          ai = ri - 0.5 * cp.overlap, aj = rj - 0.5 * cp.overlap;
-          wj = Eigen::Map<const Vec3>(w + 3 * j);
-          vr -= (ai * wi + aj * wj).cross(n);
-        }
-        cp.vt = vr - vr.dot(n) * n;
-        history_type local{};
-        history_type& h = [&]() -> history_type& {
-          if constexpr (has_history) return hist[k]; else return local;
-        }();
-        const ContactForce cf = law.force(cp, h);
-        const Vec3 f = cf.fn * n + cf.ft;
-        fi += f;
-        Eigen::Map<Vec3>(F + 3 * j) -= f;
-        if constexpr (has_rotation) {
-          const Vec3 nxft = n.cross(cf.ft);
-          Vec3 tqi = -ai * nxft, tqj = -aj * nxft;
-          if constexpr (Rolling::enabled) {
-            const Vec3 tr = rolling_.torque(cp, cf.fn, wi - wj, 1.0 / inertia[i] + 1.0 / inertia[j]);
-            tqi += tr, tqj -= tr;
-          }
-          ti += tqi;
-          Eigen::Map<Vec3>(T + 3 * j) += tqj;
+        q += r2 < rs * rs;
+        if (q == PairBatch::capacity) {
+          evaluate_batch(batch, q);
+          scatter_batch(batch, q, F, T);
+          count += static_cast<std::size_t>(q);
+          q = 0;
         }
       }
-      Eigen::Map<Vec3>(F + 3 * i) += fi;
-      if constexpr (has_rotation) Eigen::Map<Vec3>(T + 3 * i) += ti;
+    }
+    if (q > 0) {
+      evaluate_batch(batch, q);
+      scatter_batch(batch, q, F, T);
+      count += static_cast<std::size_t>(q);
     }
     nc += count;
+  }
+
+  /// The law on the batch's m touching pairs: force on i (j gets minus it) and both torques.
+  void evaluate_batch(PairBatch& bt, int m) {
+    const double* v = p_.template data<field::Velocity>();
+    const double* rad = p_.template data<field::Radius>();
+    const double* mass = p_.template data<field::Mass>();
+    [[maybe_unused]] const double* w = nullptr;
+    [[maybe_unused]] const double* inertia = nullptr;
+    if constexpr (has_rotation) {
+      w = p_.template data<field::Omega>();
+      inertia = p_.template data<field::Inertia>();
+    }
+    const Contact law = law_;
+    [[maybe_unused]] const Rolling rolling = rolling_;
+    const double dt = dt_;
+    LESDEM_SIMD
+    for (int q = 0; q < m; ++q) {
+      const std::size_t i = bt.i[q], j = bt.j[q];
+      const double dist = std::sqrt(bt.r2[q]), inv = 1.0 / dist;
+      const double ri = rad[i], rj = rad[j], rs = ri + rj, mi = mass[i], mj = mass[j];
+      // Vectors are filled coefficient by coefficient: a whole Eigen object copy in this
+      // loop stops GCC from vectorising it.
+      ContactPoint cp;
+      for (int c = 0; c < 3; ++c) cp.normal[c] = bt.d[c][q] * inv;
+      cp.overlap = rs - dist;
+      cp.r_eff = ri * rj / rs;
+      cp.m_eff = mi * mj / (mi + mj);
+      cp.dt = dt;
+      const Vec3& n = cp.normal;
+      Vec3 vr;
+      for (int c = 0; c < 3; ++c) vr[c] = v[3 * i + c] - v[3 * j + c];
+      cp.vn = vr.dot(n);
+      [[maybe_unused]] double ai = 0.0, aj = 0.0;
+      [[maybe_unused]] Vec3 wi, wj;
+      if constexpr (has_rotation) {
+        ai = ri - 0.5 * cp.overlap, aj = rj - 0.5 * cp.overlap;
+        for (int c = 0; c < 3; ++c) wi[c] = w[3 * i + c], wj[c] = w[3 * j + c];
+        vr -= (ai * wi + aj * wj).cross(n);
+      }
+      cp.vt = vr - vr.dot(n) * n;
+      const ContactForce cf = law.force(cp, bt.h[q]);
+      for (int c = 0; c < 3; ++c) bt.f[c][q] = cf.fn * n[c] + cf.ft[c];
+      if constexpr (has_rotation) {
+        const Vec3 nxft = n.cross(cf.ft);
+        Vec3 tqi = -ai * nxft, tqj = -aj * nxft;
+        if constexpr (Rolling::enabled) {
+          const Vec3 tr = rolling.torque(cp, cf.fn, wi - wj, 1.0 / inertia[i] + 1.0 / inertia[j]);
+          tqi += tr, tqj -= tr;
+        }
+        for (int c = 0; c < 3; ++c) bt.ti[c][q] = tqi[c], bt.tj[c][q] = tqj[c];
+      }
+    }
+  }
+
+  /// Adds the batch's forces and torques to both grains of each pair, in list order, and
+  /// puts the updated histories back.
+  void scatter_batch(const PairBatch& bt, int m, double* F, double* T) {
+    for (int q = 0; q < m; ++q) {
+      const std::size_t i = bt.i[q], j = bt.j[q];
+      if constexpr (has_history) hist_[bt.k[q]] = bt.h[q];
+      for (int c = 0; c < 3; ++c) F[3 * i + c] += bt.f[c][q], F[3 * j + c] -= bt.f[c][q];
+      if constexpr (has_rotation)
+        for (int c = 0; c < 3; ++c) T[3 * i + c] += bt.ti[c][q], T[3 * j + c] += bt.tj[c][q];
+    }
   }
 
   void wall_contacts(std::size_t wi_, double* F, double* T) {

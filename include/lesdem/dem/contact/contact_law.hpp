@@ -29,8 +29,8 @@ struct ContactPoint {
 /// What a law returns: the scalar normal force on i along `normal` (N, > 0 repulsive) and
 /// the tangential force on i (N). The system applies -(...) to j and forms the torques.
 struct ContactForce {
-  double fn = 0.0;
-  Vec3 ft = Vec3::Zero();
+  double fn = 0.0;          ///< normal force on i along the normal, N (> 0 repulsive)
+  Vec3 ft = Vec3::Zero();   ///< tangential force on i, N
 };
 
 /// Properties of one grain (or of the smallest grain of a scene) for time-step estimates.
@@ -42,9 +42,9 @@ struct GrainPair {
 
 /// History of a law without memory: an empty type, stored nowhere.
 struct NoHistory {
-  void reset() {}
-  NoHistory flipped() const { return {}; }
-  bool active() const { return false; }
+  void reset() {}                            ///< nothing to forget
+  NoHistory flipped() const { return {}; }   ///< nothing to flip
+  bool active() const { return false; }      ///< never worth carrying
 };
 
 /// Per-contact state: reset when a contact opens, flipped when the pair's (i, j) order

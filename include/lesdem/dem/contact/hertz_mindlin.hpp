@@ -83,7 +83,7 @@ inline void validate_hertz_material(double e, double nu, double ew, double nuw, 
 /// Defaults are the paper's grains (Alvarez & Franklin 2020).
 struct HertzMindlin {
   using category = contact_law_tag;
-  using history_type = TangentialSpring;
+  using history_type = TangentialSpring;  ///< the tangential spring xi
 
   double youngs_modulus = 5.0e6;     ///< E of the grains, Pa (> 0)
   double poisson_ratio = 0.45;       ///< nu of the grains, in (-1, 0.5]
@@ -106,6 +106,8 @@ struct HertzMindlin {
     return c;
   }
 
+  /// Normal and tangential force on i at contact cp; updates the spring h. Branch-free
+  /// enough to vectorise across contacts (see System's contact loop).
   ContactForce force(const ContactPoint& cp, TangentialSpring& h) const {
     double sq, gn;
     const double fn = normal.force(cp, sq, gn);
@@ -127,16 +129,17 @@ static_assert(ContactLaw<HertzMindlin>);
 /// Hertz normal law with the same damping, and no tangential force: no history at all.
 struct HertzFrictionless {
   using category = contact_law_tag;
-  using history_type = NoHistory;
+  using history_type = NoHistory;  ///< nothing is remembered between steps
 
   double youngs_modulus = 5.0e6;     ///< Pa (> 0)
   double poisson_ratio = 0.45;       ///< in (-1, 0.5]
   double restitution = 0.1;          ///< in (0, 1]
   double wall_youngs_modulus = 0.0;  ///< Pa; 0 = same as grains
-  double wall_poisson_ratio = 0.45;
-  RestitutionModel restitution_model = RestitutionModel::exact;
-  detail::HertzNormal normal{};
+  double wall_poisson_ratio = 0.45;  ///< nu of the walls (used when wall_youngs_modulus > 0)
+  RestitutionModel restitution_model = RestitutionModel::exact;  ///< see RestitutionModel
+  detail::HertzNormal normal{};      ///< derived by validated()
 
+  /// Checks the parameters (throws lesdem::Error) and computes the derived terms.
   HertzFrictionless validated() const {
     detail::validate_hertz_material(youngs_modulus, poisson_ratio, wall_youngs_modulus, wall_poisson_ratio, restitution);
     HertzFrictionless c = *this;
@@ -145,11 +148,14 @@ struct HertzFrictionless {
                    same ? poisson_ratio : wall_poisson_ratio, restitution, restitution_model);
     return c;
   }
+  /// Normal force on i at contact cp (no tangential force).
   ContactForce force(const ContactPoint& cp, NoHistory&) const {
     double sq, gn;
     return {normal.force(cp, sq, gn), Vec3::Zero()};
   }
+  /// E* of a grain-grain (wall = false) or grain-wall pair, Pa.
   double effective_youngs(bool wall = false) const { return normal.e_eff[wall ? 1 : 0]; }
+  /// The Rayleigh time of the grain, s: the time step must be a fraction of it.
   double critical_time(const GrainPair& g) const {
     return rayleigh_time(g.radius, g.density, youngs_modulus, poisson_ratio);
   }

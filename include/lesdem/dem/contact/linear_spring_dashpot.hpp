@@ -13,9 +13,12 @@
 
 namespace lesdem::dem::contact {
 
+/// Cundall-Strack linear spring-dashpot: F_n = k_n d - gamma_n vn, F_t = -k_t xi - gamma_t v_t
+/// (Coulomb-limited tangential history spring, as HertzMindlin). A model for calibration
+/// studies and tests: constant contact duration, independent of the impact speed.
 struct LinearSpringDashpot {
   using category = contact_law_tag;
-  using history_type = TangentialSpring;
+  using history_type = TangentialSpring;  ///< the tangential spring xi
 
   double normal_stiffness = 1.0e3;            ///< k_n, N/m (> 0)
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n, >= 0 (2/7: equal normal/tangential periods)
@@ -27,6 +30,7 @@ struct LinearSpringDashpot {
   double tangential_damping = 0.0;  ///< gamma_t / sqrt(m* k_t) = -2 beta(e) (as LIGGGHTS), derived
   bool attraction = false;   ///< derived
 
+  /// Checks the parameters (throws lesdem::Error) and computes the derived damping terms.
   LinearSpringDashpot validated() const {
     require_positive("dem.contact.normal_stiffness", normal_stiffness);
     require_non_negative("dem.contact.tangential_stiffness_ratio", tangential_stiffness_ratio);
@@ -44,6 +48,7 @@ struct LinearSpringDashpot {
     return c;
   }
 
+  /// Normal and tangential force on i at contact cp; updates the spring h.
   ContactForce force(const ContactPoint& cp, TangentialSpring& h) const {
     const double kn = normal_stiffness;
     const double gn = damping * std::sqrt(cp.m_eff * kn);

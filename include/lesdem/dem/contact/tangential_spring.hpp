@@ -13,10 +13,10 @@ namespace lesdem::dem::contact {
 
 /// History of a tangential spring: accumulated tangential displacement of i relative to j, m.
 struct TangentialSpring {
-  double xi[3] = {0.0, 0.0, 0.0};
-  void reset() { xi[0] = xi[1] = xi[2] = 0.0; }
-  TangentialSpring flipped() const { return {{-xi[0], -xi[1], -xi[2]}}; }
-  bool active() const { return xi[0] != 0.0 || xi[1] != 0.0 || xi[2] != 0.0; }
+  double xi[3] = {0.0, 0.0, 0.0};  ///< accumulated tangential displacement of i relative to j, m
+  void reset() { xi[0] = xi[1] = xi[2] = 0.0; }  ///< contact opened: the spring is relaxed
+  TangentialSpring flipped() const { return {{-xi[0], -xi[1], -xi[2]}}; }  ///< the spring seen from j
+  bool active() const { return xi[0] != 0.0 || xi[1] != 0.0 || xi[2] != 0.0; }  ///< stretched
 };
 static_assert(ContactHistory<TangentialSpring>);
 
