@@ -36,8 +36,6 @@ class NeighborList {
   const std::uint32_t* offsets() const { return offsets_.data(); }  ///< row starts (size() + 1 values), for kernels
   const std::uint32_t* neighbors() const { return nbr_.data(); }  ///< j of every entry, row by row
   const std::uint8_t* images() const { return image_.data(); }    ///< image code of every entry (see shifts())
-  /// Row i of every entry: lets a kernel run over entries as one flat, vectorisable range.
-  const std::uint32_t* owners() const { return owner_.data(); }
   /// The 27 image shifts (code = (sx+1) + 3 (sy+1) + 9 (sz+1), shift = (sx Lx, sy Ly, sz Lz)).
   const std::array<Vec3, 27>& shifts() const { return shifts_; }
 
@@ -115,7 +113,6 @@ class NeighborList {
       std::copy(vi.begin(), vi.end(), image_.begin() + static_cast<std::ptrdiff_t>(pos));
       pos += vn.size();
     }
-    fill_owners();
   }
 
   /// Morton (Z-order) key of a position on the last build's cell grid.
@@ -162,16 +159,9 @@ class NeighborList {
     for (int d = 0; d < 3; ++d) origin_[d] = geo[81 + d], inv_h_[d] = geo[84 + d];
     const auto nc = r.template get_vector<std::int64_t>(prefix + "cells");
     for (int d = 0; d < 3; ++d) nc_[static_cast<std::size_t>(d)] = static_cast<int>(nc.at(static_cast<std::size_t>(d)));
-    fill_owners();
   }
 
  private:
-  void fill_owners() {
-    owner_.resize(nbr_.size());
-    for (std::size_t i = 0; i + 1 < offsets_.size(); ++i)
-      std::fill(owner_.begin() + offsets_[i], owner_.begin() + offsets_[i + 1], static_cast<std::uint32_t>(i));
-  }
-
   int cell_coord(double x, int d) const {
     const int c = static_cast<int>(std::floor((x - origin_[d]) * inv_h_[d]));
     return std::clamp(c, 0, nc_[d] - 1);
@@ -228,7 +218,7 @@ class NeighborList {
     for (std::size_t i = 0; i < n; ++i) cell_list_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  std::vector<std::uint32_t> offsets_, nbr_, owner_;
+  std::vector<std::uint32_t> offsets_, nbr_;
   std::vector<std::uint8_t> image_;
   std::array<Vec3, 27> shifts_{};
   std::array<int, 3> nc_{1, 1, 1};
