@@ -109,6 +109,8 @@ void run(Row& r, Sgs sgs, double spinup_T, double average_T, const ld::examples:
   r.viscous_bound = visc / static_cast<double>(r.steps);
   r.s_per_step = ld::examples::median_of(step_s);
   r.s_per_T = r.s_per_step * static_cast<double>(r.steps) / r.sim_T;
+  if (flow.statistics().samples() < 2)
+    throw ld::Error("average_T", std::to_string(average_T), "a window of at least 2 samples (every 10 steps)");
   const auto prof = flow.profile();
   r.re_tau = prof.re_tau;
   r.dx_plus = grid.dx() * prof.u_tau / nu;
@@ -299,5 +301,8 @@ int main(int argc, char** argv) {
     for (const auto& a : ab)
       std::printf("| %dx%dx%d | %.4f | %.4f | %.2f |\n", a.nx, a.ny, a.nz, a.s_cn, a.s_explicit, a.s_cn / a.s_explicit);
   }
+  // A failed case (blow-up, bad input) is reported in the table and fails the program.
+  for (const auto& r : rows)
+    if (!r.ok) return 1;
   return 0;
 }

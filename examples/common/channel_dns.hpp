@@ -112,9 +112,10 @@ struct DnsErrors {
   double urms_peak_les = 0, urms_peak_dns = 0, uv_peak_les = 0, uv_peak_dns = 0;
 };
 
-/// Compares `w` (wall units, Re_tau re_tau) with `dns` (non-empty).
+/// Compares `w` (wall units, Re_tau re_tau) with `dns`; all errors -1 when either is empty.
 inline DnsErrors compare_with_dns(const WallUnitProfile& w, double re_tau, const ChannelDns& dns) {
   DnsErrors e;
+  if (w.yp.empty() || dns.yp.empty()) return e;
   double num = 0, den = 0;
   for (std::size_t i = 1; i < dns.yp.size(); ++i) {
     const double a = dns.yp[i - 1], b = dns.yp[i];
