@@ -238,7 +238,7 @@ def fluid_section(out):
                      f"{100 * (a_['ratio_cn_over_explicit'] - 1):.0f} % more per step for its tridiagonal y-solves; "
                      f"median of {a_['rounds']} rounds of "
                      f"{a_['steps_per_round']} steps) the cost per delta/u_tau is {te:.1f} vs {tc:.1f} s: "
-                     f"**{te / tc:.2f}x** in favour of {'Crank-Nicolson' if te > tc else 'explicit'}")
+                     f"**{max(te, tc) / min(te, tc):.2f}x** in favour of {'Crank-Nicolson' if te > tc else 'explicit'}")
         line += (f". Errors: U+ L2 {r['u_plus_rel_l2']:.3f} vs {c['u_plus_rel_l2']:.3f}, u_rms+ peak "
                  f"{r['urms_peak_rel']:.3f} vs {c['urms_peak_rel']:.3f} (within the averaging spread).")
         cmp.append(line)

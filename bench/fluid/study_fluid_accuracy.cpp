@@ -10,8 +10,8 @@
 // of the two y-diffusion treatments, measured interleaved to cancel the load's drift).
 // Labels for the filter: <nx>x<ny>x<nz>-<sgs>[-explicit], ab-<nx>x<ny>x<nz>.
 //   lesdem_study_fluid_accuracy [full|quick] [spinup_T average_T] [case,case,...]
-// (T = delta/u_tau; full: 3 resolutions x {None, Smagorinsky Cs 0.17 and 0.10, WALE} + explicit
-// WALE on the two coarser grids, 5 + 5 T; quick: the coarsest grid, Cs 0.17 only, 2 + 1 T).
+// (T = delta/u_tau; full: 3 resolutions x {None, Smagorinsky Cs 0.17 and 0.10, WALE, WALE with
+// explicit y-diffusion}, 5 + 5 T; quick: the coarsest grid, Cs 0.17 only, 2 + 1 T).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -236,7 +236,7 @@ int main(int argc, char** argv) {
     for (std::string s; std::getline(ss, s, ',');) only.insert(s);
   }
   ld::set_threads(1);
-  // Coarse to fine; explicit WALE beside the Crank-Nicolson WALE at the two coarser grids.
+  // Coarse to fine; explicit WALE beside the Crank-Nicolson WALE on every grid.
   std::vector<Case> cases;
   const int res[3][3] = {{32, 48, 32}, {48, 64, 48}, {64, 80, 64}};
   for (int k = 0; k < (quick ? 1 : 3); ++k) {
@@ -244,7 +244,7 @@ int main(int argc, char** argv) {
     for (const char* s : {"none", "smagorinsky", "wale"}) cases.push_back({g + "-" + s, res[k][0], res[k][1], res[k][2], s, true});
     // Cs = 0.17 is the textbook isotropic value; channel LES usually takes ~0.1 with van Driest damping.
     if (!quick) cases.insert(cases.end() - 1, {g + "-smagorinsky-cs0.10", res[k][0], res[k][1], res[k][2], "smagorinsky", true, 0.10});
-    if (k < 2) cases.push_back({g + "-wale-explicit", res[k][0], res[k][1], res[k][2], "wale", false});
+    cases.push_back({g + "-wale-explicit", res[k][0], res[k][1], res[k][2], "wale", false});
   }
   const auto dns = ld::examples::load_channel_dns(LESDEM_CHANNEL_DNS_DIR, 180.0);
   if (dns.yp.empty()) {
@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
   }
   // Interleaved per-step cost of the two y-diffusion treatments on the grids compared above.
   std::vector<AbTiming> ab;
-  for (int k = 0; k < (quick ? 1 : 2); ++k) {
+  for (int k = 0; k < (quick ? 1 : 3); ++k) {
     const std::string label = "ab-" + std::to_string(res[k][0]) + "x" + std::to_string(res[k][1]) + "x" + std::to_string(res[k][2]);
     if (!only.empty() && !only.count(label)) continue;
     std::fprintf(stderr, "study_fluid_accuracy: %s ...\n", label.c_str());
