@@ -36,7 +36,8 @@ def main():
         rows, s = data[n]
         js["runs"][n] = {"grid": grid, "seconds_per_simulated_second": s.get("seconds_per_simulated_second"),
                          "wall_seconds": s.get("wall_seconds"), "t_horns_over_tc": s.get("t_horns_over_tc"),
-                         "t_c": s.get("t_c"), "at": {str(t): at(rows, t) for t in times}}
+                         "t_c": s.get("t_c"), "phase_seconds": s.get("phase_seconds_this_session", {}),
+                         "at": {str(t): at(rows, t) for t in times}}
     with open(os.path.join(out, "barchan_resolution.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["t_s", "grid", "L_over_Ldrag", "W_over_Ldrag", "Lh_over_Ldrag", "horns"])
@@ -58,9 +59,26 @@ def main():
         lines.append(f"| {t:.2f} | {a['L']:.2f}, {k['L']:.2f} | {a['W']:.2f}, {k['W']:.2f} | {a['Lh']:.2f}, {k['Lh']:.2f} | "
                      f"{(k['L'] - a['L']) / a['L']:+.1%}, {(k['W'] - a['W']) / a['W']:+.1%} |")
     cb, cc = b["seconds_per_simulated_second"], c["seconds_per_simulated_second"]
+    fmt = lambda v: "never" if v is None else f"{v:.2f}"
+
+    def share(r):
+        ph = r["phase_seconds"]
+        tot = sum(ph.get(k, 0.0) for k in ("dem_s", "fluid_s", "coupling_s"))
+        if not tot:
+            return "phase times not recorded"
+        return ", ".join(f"{k[:-2]} {ph.get(k, 0.0) / tot:.0%}" for k in ("dem_s", "fluid_s", "coupling_s"))
+    dl = [abs(c["at"][str(t)]["L"] - b["at"][str(t)]["L"]) / b["at"][str(t)]["L"] for t in times]
+    # The frame-to-frame spread of the fine run itself: how much L moves between these times.
+    fl = [b["at"][str(t)]["L"] for t in times]
+    spread = (max(fl) - min(fl)) / (sum(fl) / len(fl))
     lines += ["", f"Cost (coupled phase, wall seconds per simulated second): fine {cb:.0f}, coarse {cc:.0f} "
-              f"(ratio {cb / cc:.2f}x); horns first detected at t/t_c = {b['t_horns_over_tc']} (fine), "
-              f"{c['t_horns_over_tc']} (coarse). Data: `docs/performance/barchan_resolution.{{csv,json}}`.", END]
+              f"(fine / coarse = {cb / cc:.2f}); horns first detected at t/t_c = {fmt(b['t_horns_over_tc'])} (fine), "
+              f"{fmt(c['t_horns_over_tc'])} (coarse).", "",
+              f"Reading: the mean |change| of L between the grids is {sum(dl) / len(dl):.0%}, against a "
+              f"{spread:.0%} spread of L over these times within the fine run alone: one realisation per grid "
+              "cannot separate the grid's effect from the turbulence's; an ensemble (several seeds per grid) "
+              "would. The cost barely depends on the fluid grid because the DEM sub-steps (dt = 5e-6 s, "
+              f"5,000 grains) dominate the coupled step: {share(b)} (fine) and {share(c)} (coarse). Data: `docs/performance/barchan_resolution.{{csv,json}}`.", END]
     text = open(md).read() if os.path.exists(md) else ""
     block = "\n".join(lines) + "\n"
     if BEGIN in text and END in text:

@@ -73,6 +73,19 @@ def pareto_plots(out):
         ax.legend(), ax.set_title("void fraction on wall-refined grids", fontsize=9)
         fig.tight_layout(), fig.savefig(os.path.join(out, "coupling_voidfraction.png"), dpi=120), plt.close(fig)
         made.append("coupling_voidfraction.png")
+    p = os.path.join(out, "coupling_drag.csv")
+    if os.path.exists(p):
+        rows = [r for r in read_csv(p) if float(r["void_fraction"]) < 0]  # per closure: worst error, cost
+        names = ["Gidaspow", "Ergun", "WenYu", "DiFelice", "KochHill", "SchillerNaumann", "Stokes"]
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for r in rows:
+            x, y = float(r["ns_per_call"]), float(r["v_rel_error"])
+            ax.loglog([x], [y], "o")
+            ax.annotate(names[int(float(r["closure"]))], (x, y), fontsize=7)
+        ax.set_xlabel("ns per coefficient() call"), ax.set_ylabel("worst error vs Richardson-Zaki, eps 0.45-0.95")
+        ax.set_title("drag closure: hindered settling of the paper's grains", fontsize=9)
+        fig.tight_layout(), fig.savefig(os.path.join(out, "coupling_drag.png"), dpi=120), plt.close(fig)
+        made.append("coupling_drag.png")
     p = os.path.join(out, "dem_accuracy.csv")
     if os.path.exists(p):
         rows = read_csv(p)
@@ -282,7 +295,7 @@ def main(tmp, out, md_path, reps):
              f"on {machine()}. Every figure below was measured in that run; wall times are medians of "
              f"{reps} repetitions. Machine-readable data: `docs/performance/*.csv`, `*.json`.\n"]
     sections = [("## DEM: time step and contact law", "dem.md", "dem_accuracy.png"),
-                ("## Coupling: interval and void-fraction method", "coupling.md", None)]
+                ("## Coupling: interval, void-fraction method and drag closure", "coupling.md", None)]
     for title, f, png in sections:
         path = os.path.join(tmp, f)
         if os.path.exists(path):
@@ -290,7 +303,7 @@ def main(tmp, out, md_path, reps):
             parts.append(open(path).read())
             if png and png in plots:
                 parts.append(f"\n![{png}](performance/{png})\n")
-    for png in ("coupling_interval.png", "coupling_voidfraction.png"):
+    for png in ("coupling_interval.png", "coupling_voidfraction.png", "coupling_drag.png"):
         if png in plots:
             parts.append(f"\n![{png}](performance/{png})\n")
     fl = fluid_section(out)

@@ -6,9 +6,15 @@
 //  2. void-fraction method on a wall-refined grid: a fixed bed of 0.5 mm grains resting on
 //     the wall, on three wall-refined grids; error of the porosity the cells see against
 //     the packing's (worst row inside the bed, and the bed mean).
-// Prints markdown tables, writes coupling_interval.csv and coupling_voidfraction.csv.
-// Wall times are medians of `reps` runs (argv[1], default 3) on this machine.
+//  3. drag closure: the hindered settling velocity each closure predicts for a homogeneous
+//     suspension of the paper's grains (force balance K(eps, w) w = eps (rho_p - rho_f) V g,
+//     v_s = eps w in the zero-volume-flux frame) against Richardson-Zaki with Rowe's exponent,
+//     an experimental correlation, over eps = 0.45 .. 0.95; cost = ns per coefficient().
+// Prints markdown tables, writes coupling_interval.csv, coupling_voidfraction.csv and
+// coupling_drag.csv. Wall times are medians of `reps` runs (argv[1], default 3) on this
+// machine. argv[2] = "drag" runs section 3 only.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -115,8 +121,82 @@ BedResult bed(int ny, double ratio, VF method = {}) {
 }
 }  // namespace
 
+// 3. Hindered settling velocity of closure C at void fraction eps (paper's grains in water).
+constexpr double kD = 5e-4, kRhoP = 2500.0, kRhoF = 1000.0, kNu = 1e-6, kG = 9.81;
+template <class C>
+double hindered_settling(const C& c, double eps) {
+  const double weight = eps * (kRhoP - kRhoF) * cp::detail::sphere_volume(kD) * kG;
+  double lo = 0.0, hi = 1e-3;
+  auto excess = [&](double w) { return c.coefficient({kD, eps, w, kRhoF, kRhoF * kNu}) * w - weight; };
+  while (excess(hi) < 0.0) lo = hi, hi *= 2.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return eps * 0.5 * (lo + hi);
+}
+
+// ns per coefficient() call over varied inputs (the sum is printed so nothing is elided).
+template <class C>
+double closure_ns(const C& c, int reps, double& sink) {
+  std::vector<double> t;
+  const int n = 2'000'000;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double eps = 0.4 + 0.6 * static_cast<double>(i % 997) / 997.0, w = 1e-3 + 1e-4 * static_cast<double>(i % 1009);
+      s += c.coefficient({kD, eps, w, kRhoF, kRhoF * kNu});
+    }
+    t.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n);
+    sink += s;
+  }
+  return median(t);
+}
+
+void drag_study(int reps, lesdem::io::CsvTable& table) {
+  const double ut = cp::drag::terminal_velocity(cp::drag::SchillerNaumann{}, kD, kRhoP, kRhoF, kNu, kG);
+  const double re = ut * kD / kNu, r75 = std::pow(re, 0.75), n = (4.7 + 0.41 * r75) / (1 + 0.175 * r75);
+  const std::vector<double> eps_list{0.45, 0.55, 0.65, 0.75, 0.85, 0.95};
+  std::printf("\n### Drag closure (hindered settling of the paper's grains vs Richardson-Zaki)\n\n"
+              "Reference: v_RZ = u_t eps^n, u_t = %.4f m/s (single grain, standard drag curve), Re_t = %.1f, "
+              "Rowe's n = %.2f. Error = |v_s - v_RZ| / v_RZ of the closure's force balance.\n\n"
+              "| closure | error at eps = 0.45 / 0.55 / 0.65 / 0.75 / 0.85 / 0.95 | worst | ns per call (median of %d) |\n"
+              "|---|---|---|---|\n", ut, re, n, reps);
+  double sink = 0.0;
+  auto row = [&](const char* name, int id, const auto& c) {
+    std::string cells;
+    double worst = 0.0;
+    for (double eps : eps_list) {
+      const double ref = ut * std::pow(eps, n), err = std::abs(hindered_settling(c, eps) - ref) / ref;
+      worst = std::max(worst, err);
+      char b[32];
+      std::snprintf(b, sizeof b, "%s%.3f", cells.empty() ? "" : " / ", err);
+      cells += b;
+      table.add_row({static_cast<double>(id), eps, err, 0.0});
+    }
+    const double ns = closure_ns(c, reps, sink);
+    table.add_row({static_cast<double>(id), -1.0, worst, ns});  // eps = -1: the closure's worst case and cost
+    std::printf("| %s | %s | %.3f | %.1f |\n", name, cells.c_str(), worst, ns);
+  };
+  row("Gidaspow", 0, cp::drag::Gidaspow{});
+  row("Ergun", 1, cp::drag::Ergun{});
+  row("WenYu", 2, cp::drag::WenYu{});
+  row("DiFelice", 3, cp::drag::DiFelice{});
+  row("KochHill", 4, cp::drag::KochHill{});
+  row("SchillerNaumann (no eps)", 5, cp::drag::SchillerNaumann{});
+  row("Stokes (no eps, no inertia)", 6, cp::drag::Stokes{});
+  std::printf("\n(closure ids in coupling_drag.csv: 0 Gidaspow .. 6 Stokes, in table order; checksum %.3g)\n", sink);
+}
+
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  lesdem::io::CsvTable c3({"closure", "void_fraction", "v_rel_error", "ns_per_call"});
+  if (argc > 2 && std::string(argv[2]) == "drag") {
+    drag_study(reps, c3);
+    c3.write("coupling_drag.csv");
+    return 0;
+  }
   // 1. Coupling interval.
   const double t_end = 0.02, dem_dt = 5e-6;
   const double ref = settling(1e-5, dem_dt, t_end).first;
@@ -160,5 +240,9 @@ int main(int argc, char** argv) {
     }
   }
   c2.write("coupling_voidfraction.csv");
+
+  // 3. Drag closure.
+  drag_study(reps, c3);
+  c3.write("coupling_drag.csv");
   return 0;
 }

@@ -1014,13 +1014,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   }
 
   // ---- plots -------------------------------------------------------------------------------------
-  if (!fs::exists("/usr/bin/python3") || std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
-    if (!quiet) std::cerr << "lesdem-barchan: /usr/bin/python3 with matplotlib not found: PNG plots skipped\n";
-  } else {
-    const std::string cmd = std::string("/usr/bin/python3 '") + LESDEM_BARCHAN_PLOT_SCRIPT + "' '" + out.string() + "' '" +
-                            LESDEM_SCRIPTS_DIR + "'" + (quiet ? " >/dev/null 2>&1" : "");
-    if (std::system(cmd.c_str()) != 0) std::cerr << "lesdem-barchan: plotting failed (results are written)\n";
-  }
+  ld::examples::run_python_plot("lesdem-barchan", LESDEM_BARCHAN_PLOT_SCRIPT,
+                                 "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet) std::cout << summary.str() << "\n";
   return 0;
 }
@@ -1028,22 +1023,16 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    ld::io::CommandLine cl(argc, argv, "reduced", "out/barchan");
-    if (cl.help()) {
-      std::cout << cl.help_text("lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)", preset_list())
-                << "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
-                   "  rolling friction restitution youngs dem_dt grains pile_radius pile_x pour_packing t_pour t_spinup t_end\n"
-                   "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
-                   "  expected_tc fixed_bed fixed_bed_mass seed spinup_from\n";
-      return 0;
-    }
-    if (cl.threads() > 0) ld::set_threads(cl.threads());
-    const Params p = make_preset(cl);
-    cl.check_all_used();
-    return run(cl, p);
-  } catch (const std::exception& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
+  return ld::examples::example_main(
+      argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
+      preset_list(),
+      "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
+      "  rolling friction restitution youngs dem_dt grains pile_radius pile_x pour_packing t_pour t_spinup t_end\n"
+      "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
+      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from\n",
+      [](const ld::io::CommandLine& cl) {
+        const Params p = make_preset(cl);
+        cl.check_all_used();
+        return run(cl, p);
+      });
 }

@@ -20,6 +20,7 @@
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/vtk.hpp"
 #include "channel_dns.hpp"
+#include "example_support.hpp"
 
 namespace fs = std::filesystem;
 namespace ld = lesdem;
@@ -304,14 +305,8 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   ld::io::write_text_atomically(out / "summary.json", summary.str() + "\n");
 
   // ---- plots
-  const char* py = "/usr/bin/python3";
-  if (!fs::exists(py) || std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
-    if (!cl.quiet()) std::cerr << "lesdem-channel: /usr/bin/python3 with matplotlib not found: PNG plots skipped\n";
-  } else {
-    const std::string cmd = std::string(py) + " '" + LESDEM_CHANNEL_PLOT_SCRIPT + "' '" + out.string() + "' '" +
-                            LESDEM_CHANNEL_DNS_DIR + "/" + dns.file + "'" + (cl.quiet() ? " >/dev/null 2>&1" : "");
-    if (std::system(cmd.c_str()) != 0) std::cerr << "lesdem-channel: plotting failed (results are written)\n";
-  }
+  ld::examples::run_python_plot("lesdem-channel", LESDEM_CHANNEL_PLOT_SCRIPT,
+                                 "'" + out.string() + "' '" + LESDEM_CHANNEL_DNS_DIR + "/" + dns.file + "'", cl.quiet());
   if (!cl.quiet()) std::cout << summary.str() << "\n";
   return 0;
 }
@@ -319,22 +314,15 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    ld::io::CommandLine cl(argc, argv, "smoke", "out/channel");
-    if (cl.help()) {
-      std::cout << cl.help_text("lesdem-channel: LES of turbulent plane channel flow, compared with DNS", preset_list())
-                << "\nkeys for --set: lx ly lz nx ny nz first_cell expansion_ratio u_bulk nu sgs cw cs cfl dt\n"
-                   "  t_spinup t_average max_steps sample_every u_tau_guess amplitude seed checkpoint_every vtk_snapshots\n";
-      return 0;
-    }
-    if (cl.threads() > 0) ld::set_threads(cl.threads());
-    const Params p = make_preset(cl);
-    cl.check_all_used();
-    if (p.sgs == "none") return run(cl, p, ld::fluid::sgs::None{});
-    if (p.sgs == "smagorinsky") return run(cl, p, ld::fluid::sgs::Smagorinsky{p.cs});
-    return run(cl, p, ld::fluid::sgs::Wale{p.cw});
-  } catch (const std::exception& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
+  return ld::examples::example_main(
+      argc, argv, "smoke", "out/channel", "lesdem-channel: LES of turbulent plane channel flow, compared with DNS", preset_list(),
+      "\nkeys for --set: lx ly lz nx ny nz first_cell expansion_ratio u_bulk nu sgs cw cs cfl dt\n"
+      "  t_spinup t_average max_steps sample_every u_tau_guess amplitude seed checkpoint_every vtk_snapshots\n",
+      [](const ld::io::CommandLine& cl) {
+        const Params p = make_preset(cl);
+        cl.check_all_used();
+        if (p.sgs == "none") return run(cl, p, ld::fluid::sgs::None{});
+        if (p.sgs == "smagorinsky") return run(cl, p, ld::fluid::sgs::Smagorinsky{p.cs});
+        return run(cl, p, ld::fluid::sgs::Wale{p.cw});
+      });
 }

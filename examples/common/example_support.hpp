@@ -1,11 +1,19 @@
 // SPDX-License-Identifier: MIT
-// Small helpers the example programs share: running a plot script with Debian's
-// matplotlib (skipped with a message when it is missing) and the summary.json write.
+// Small helpers the example programs share: their main() (the common command line and
+// error handling), running a plot script with Debian's matplotlib (skipped with a message
+// when it is missing) and the summary.json write.
 #pragma once
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "lesdem/core/error.hpp"
+#include "lesdem/core/parallel.hpp"
+#include "lesdem/io/command_line.hpp"
 
 #include "lesdem/io/atomic_file.hpp"
 #include "lesdem/io/json.hpp"
@@ -16,20 +24,56 @@ namespace lesdem::examples {
 #define LESDEM_SCRIPTS_DIR "scripts"
 #endif
 
-/// Runs `/usr/bin/python3 <scripts>/<script> <args>`; returns false (with a message) when
-/// Python or matplotlib is unavailable or the script fails. Plots never fail a run.
-inline bool run_plot_script(const std::string& script, const std::string& args, bool quiet) {
+/// Runs `/usr/bin/python3 '<script_path>' <args>` (Debian's matplotlib); when Python or
+/// matplotlib is missing, says so (unless quiet) and returns false. Plots never fail a run.
+inline bool run_python_plot(const std::string& program, const std::string& script_path, const std::string& args,
+                            bool quiet) {
   namespace fs = std::filesystem;
-  const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (!fs::exists("/usr/bin/python3") || std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    if (!quiet) std::cerr << program << ": /usr/bin/python3 with matplotlib not found: PNG plots skipped\n";
+    return false;
+  }
+  const std::string cmd = "/usr/bin/python3 '" + script_path + "' " + args + (quiet ? " >/dev/null 2>&1" : "");
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << program << ": plotting failed (results are written)\n";
+    return false;
+  }
+  return true;
+}
+
+/// run_python_plot for a script of the project's scripts/ folder (e.g. plot_lib.py).
+inline bool run_plot_script(const std::string& script, const std::string& args, bool quiet) {
   const std::string path = std::string(LESDEM_SCRIPTS_DIR) + "/" + script;
-  if (!fs::exists(path)) {
+  if (!std::filesystem::exists(path)) {
     if (!quiet) std::cerr << "plots skipped: " << path << " not found\n";
     return false;
   }
-  const std::string cmd = py + " '" + path + "' " + args + (quiet ? " >/dev/null 2>&1" : "");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0 && !quiet) std::cerr << "plots skipped or failed (" << cmd << ")\n";
-  return rc == 0;
+  return run_python_plot("lesdem", path, args, quiet);
+}
+
+/// The examples' main(): parses the common command line (--preset, --out, --threads, --set,
+/// --quiet, --help), answers --help with the title, the presets and extra_help (the --set
+/// keys), sets the thread count, and returns body(cl). A lesdem::Error (bad input) is printed
+/// and exits with status 2, any other exception with 1.
+template <class Body>
+int example_main(int argc, char** argv, const char* default_preset, const char* default_out, const std::string& title,
+                 const std::vector<std::pair<std::string, std::string>>& presets, const std::string& extra_help,
+                 Body&& body) {
+  try {
+    io::CommandLine cl(argc, argv, default_preset, default_out);
+    if (cl.help()) {
+      std::cout << cl.help_text(title, presets) << extra_help;
+      return 0;
+    }
+    if (cl.threads() > 0) set_threads(cl.threads());
+    return body(cl);
+  } catch (const Error& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
 }
 
 inline void write_summary(const std::filesystem::path& dir, const io::JsonObject& j) {

@@ -23,6 +23,7 @@
 #include "lesdem/io/json.hpp"
 #if __has_include("lesdem/io/vtk.hpp")
 #include "lesdem/io/vtk.hpp"
+#include "example_support.hpp"
 #define LESDEM_PILE_HAS_VTK 1
 #endif
 
@@ -317,22 +318,15 @@ int run_bench(const io::CommandLine& cl) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    io::CommandLine cl(argc, argv, "smoke", "out/pile");
-    if (cl.help()) {
-      std::cout << cl.help_text("lesdem-pile: pour a pile of grains in still water, or time LIGGGHTS' settled bed",
-                                {{"smoke", "300 grains poured in still water (seconds; run by the tests)"},
-                                 {"paper", "the paper's 40,000-grain pile (R ~ 25 mm), buoyant weight + drag + rolling resistance"},
-                                 {"bench", "LIGGGHTS' 40,000-grain settled periodic bed, 10,000 timed steps"}});
-      return 0;
-    }
-    if (cl.threads() > 0) lesdem::set_threads(cl.threads());
-    if (cl.preset() == "smoke") return run_pile(cl, false);
-    if (cl.preset() == "paper") return run_pile(cl, true);
-    if (cl.preset() == "bench") return run_bench(cl);
-    throw lesdem::Error("--preset", cl.preset(), "smoke, paper or bench");
-  } catch (const lesdem::Error& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  }
+  return lesdem::examples::example_main(
+      argc, argv, "smoke", "out/pile", "lesdem-pile: pour a pile of grains in still water, or time LIGGGHTS' settled bed",
+      {{"smoke", "300 grains poured in still water (seconds; run by the tests)"},
+       {"paper", "the paper's 40,000-grain pile (R ~ 25 mm), buoyant weight + drag + rolling resistance"},
+       {"bench", "LIGGGHTS' 40,000-grain settled periodic bed, 10,000 timed steps"}},
+      "", [](const io::CommandLine& cl) {
+        if (cl.preset() == "smoke") return run_pile(cl, false);
+        if (cl.preset() == "paper") return run_pile(cl, true);
+        if (cl.preset() == "bench") return run_bench(cl);
+        throw lesdem::Error("--preset", cl.preset(), "smoke, paper or bench");
+      });
 }

@@ -221,59 +221,51 @@ template <class C> struct Suspension { auto operator()(const Params& p, const fs
 template <class C> struct Bed { auto operator()(const Params& p, const fs::path& o) { return run_bed<C>(p, o); } };
 
 int main(int argc, char** argv) {
-  try {
-    ld::io::CommandLine cl(argc, argv, "single", "out/settling");
-    const std::vector<std::pair<std::string, std::string>> presets = {
-        {"single", "one 0.5 mm glass bead in still water vs the closure's terminal velocity"},
-        {"suspension", "hindered settling of a periodic suspension vs Richardson-Zaki"},
-        {"bed", "fixed packed bed under a pressure drop vs Ergun"},
-        {"smoke", "a few steps of each (test suite)"}};
-    if (cl.help()) {
-      std::cout << cl.help_text("lesdem-settling: grains settling in water against closed-form references", presets);
-      return 0;
-    }
-    if (cl.threads() > 0) ld::set_threads(cl.threads());
-    Params P;
-    P.quiet = cl.quiet();
-    const std::string preset = cl.preset();
-    std::vector<std::string> runs;
-    if (preset == "single") runs = {"single"}, P.closure = "schiller-naumann";
-    else if (preset == "suspension") runs = {"suspension"}, P.closure = "difelice", P.t_end = 0.15, P.dt_fluid = 5e-4;
-    else if (preset == "bed") runs = {"bed"}, P.closure = "gidaspow", P.t_end = 0.05, P.dt_fluid = 2e-4;
-    else if (preset == "smoke") runs = {"single", "suspension", "bed"}, P.t_end = 0.004, P.dt_fluid = 1e-3, P.grains = 50;
-    else throw ld::Error("--preset", preset, "single, suspension, bed, smoke");
-    P.closure = cl.get_string("closure", P.closure);
-    P.t_end = cl.get("t_end", P.t_end);
-    P.dt_fluid = cl.get("dt_fluid", P.dt_fluid);
-    P.dt_dem = cl.get("dt_dem", P.dt_dem);
-    P.solid_fraction = cl.get("solid_fraction", P.solid_fraction);
-    P.d = cl.get("diameter", P.d);
-    P.grains = static_cast<int>(cl.get_int("grains", P.grains));
-    cl.check_all_used();
-    ld::require_positive("t_end", P.t_end);
-    ld::require_in_range("solid_fraction", P.solid_fraction, 0.0, 0.4, {false, true});
-    const fs::path out = cl.out();
-    fs::create_directories(out);
-    const double t0 = ld::wall_seconds();
-    ld::io::JsonObject summary;
-    summary.set("preset", preset).set("closure", P.closure).set("threads", ld::max_threads());
-    for (const auto& r : runs) {
-      const fs::path dir = runs.size() > 1 ? out / r : out;
-      fs::create_directories(dir);
-      ld::io::JsonObject j = r == "single" ? dispatch<Single>(P, dir) : r == "suspension" ? dispatch<Suspension>(P, dir) : dispatch<Bed>(P, dir);
-      if (runs.size() > 1) summary.set(r, j);
-      else summary = j.set("preset", preset).set("closure", P.closure).set("threads", ld::max_threads());
-      const std::string csv = r == "bed" ? "pressure_gradient.csv" : "velocity.csv";
-      const std::string col = r == "bed" ? "pressure_gradient" : r == "single" ? "v" : "mean_velocity";
-      ld::examples::run_plot_script("plot_lib.py", "series '" + (dir / csv).string() + "' t " + col + " '" +
-                                                       (dir / (r + ".png")).string() + "'", P.quiet);
-    }
-    summary.set("wall_seconds", ld::wall_seconds() - t0);
-    ld::examples::write_summary(out, summary);
-    if (!P.quiet) std::cout << summary.str() << "\nresults in " << out << "\n";
-    return 0;
-  } catch (const ld::Error& e) {
-    std::cerr << e.what() << '\n';
-    return 2;
-  }
+  return ld::examples::example_main(
+      argc, argv, "single", "out/settling", "lesdem-settling: grains settling in water against closed-form references",
+      {{"single", "one 0.5 mm glass bead in still water vs the closure's terminal velocity"},
+       {"suspension", "hindered settling of a periodic suspension vs Richardson-Zaki"},
+       {"bed", "fixed packed bed under a pressure drop vs Ergun"},
+       {"smoke", "a few steps of each (test suite)"}},
+      "", [](const ld::io::CommandLine& cl) {
+        Params P;
+        P.quiet = cl.quiet();
+        const std::string preset = cl.preset();
+        std::vector<std::string> runs;
+        if (preset == "single") runs = {"single"}, P.closure = "schiller-naumann";
+        else if (preset == "suspension") runs = {"suspension"}, P.closure = "difelice", P.t_end = 0.15, P.dt_fluid = 5e-4;
+        else if (preset == "bed") runs = {"bed"}, P.closure = "gidaspow", P.t_end = 0.05, P.dt_fluid = 2e-4;
+        else if (preset == "smoke") runs = {"single", "suspension", "bed"}, P.t_end = 0.004, P.dt_fluid = 1e-3, P.grains = 50;
+        else throw ld::Error("--preset", preset, "single, suspension, bed, smoke");
+        P.closure = cl.get_string("closure", P.closure);
+        P.t_end = cl.get("t_end", P.t_end);
+        P.dt_fluid = cl.get("dt_fluid", P.dt_fluid);
+        P.dt_dem = cl.get("dt_dem", P.dt_dem);
+        P.solid_fraction = cl.get("solid_fraction", P.solid_fraction);
+        P.d = cl.get("diameter", P.d);
+        P.grains = static_cast<int>(cl.get_int("grains", P.grains));
+        cl.check_all_used();
+        ld::require_positive("t_end", P.t_end);
+        ld::require_in_range("solid_fraction", P.solid_fraction, 0.0, 0.4, {false, true});
+        const fs::path out = cl.out();
+        fs::create_directories(out);
+        const double t0 = ld::wall_seconds();
+        ld::io::JsonObject summary;
+        summary.set("preset", preset).set("closure", P.closure).set("threads", ld::max_threads());
+        for (const auto& r : runs) {
+          const fs::path dir = runs.size() > 1 ? out / r : out;
+          fs::create_directories(dir);
+          ld::io::JsonObject j = r == "single" ? dispatch<Single>(P, dir) : r == "suspension" ? dispatch<Suspension>(P, dir) : dispatch<Bed>(P, dir);
+          if (runs.size() > 1) summary.set(r, j);
+          else summary = j.set("preset", preset).set("closure", P.closure).set("threads", ld::max_threads());
+          const std::string csv = r == "bed" ? "pressure_gradient.csv" : "velocity.csv";
+          const std::string col = r == "bed" ? "pressure_gradient" : r == "single" ? "v" : "mean_velocity";
+          ld::examples::run_plot_script("plot_lib.py", "series '" + (dir / csv).string() + "' t " + col + " '" +
+                                                           (dir / (r + ".png")).string() + "'", P.quiet);
+        }
+        summary.set("wall_seconds", ld::wall_seconds() - t0);
+        ld::examples::write_summary(out, summary);
+        if (!P.quiet) std::cout << summary.str() << "\nresults in " << out << "\n";
+        return 0;
+      });
 }
