@@ -160,7 +160,10 @@ void drag_study(int reps, lesdem::io::CsvTable& table) {
   const std::vector<double> eps_list{0.45, 0.55, 0.65, 0.75, 0.85, 0.95};
   std::printf("\n### Drag closure (hindered settling of the paper's grains vs Richardson-Zaki)\n\n"
               "Reference: v_RZ = u_t eps^n, u_t = %.4f m/s (single grain, standard drag curve), Re_t = %.1f, "
-              "Rowe's n = %.2f. Error = |v_s - v_RZ| / v_RZ of the closure's force balance.\n\n"
+              "Rowe's n = %.2f. Error = |v_s - v_RZ| / v_RZ of the closure's force balance (drag against the buoyant "
+              "weight in the suspension, as the coupled solver realises it: lesdem-settling --preset suspension). "
+              "Richardson-Zaki is an experimental correlation for fluidised and sedimenting suspensions, "
+              "reliable for eps >~ 0.5.\n\n"
               "| closure | error at eps = 0.45 / 0.55 / 0.65 / 0.75 / 0.85 / 0.95 | worst | ns per call (median of %d) |\n"
               "|---|---|---|---|\n", ut, re, n, reps);
   double sink = 0.0;
