@@ -54,7 +54,11 @@ Result impact(const Law& law, double dt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double ns_per_particle_step = argc > 1 ? std::atof(argv[1]) : 100.0;
+  if (argc < 2 || !(std::atof(argv[1]) > 0.0)) {
+    std::fprintf(stderr, "usage: lesdem_study_dem_accuracy NS_PER_PARTICLE_STEP (measured: BM_dem_step/40000)\n");
+    return 2;
+  }
+  const double ns_per_particle_step = std::atof(argv[1]);
   const double m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR, m_eff = 0.5 * m, r_eff = 0.5 * kR;
   lesdem::io::CsvTable csv({"law", "dt_fraction", "dt", "restitution_error", "duration_error", "overlap_error", "force_error", "wall_s_per_simulated_s_40k"});
   std::printf("| law | dt / t_crit | dt (s) | e = 0.1 error | duration error | overlap error | force error | wall s per simulated s (40k grains) |\n|---|---|---|---|---|---|---|---|\n");
@@ -87,5 +91,9 @@ int main(int argc, char** argv) {
     }
   }
   csv.write("dem_accuracy.csv");
+  std::printf("\nCost column: %.1f ns per particle-step (BM_dem_step/40000 on the settled Hertz-Mindlin bed, "
+              "1 thread, measured in this run) x 40,000 grains / dt; the linear law is charged the same cost per "
+              "particle-step. Errors: one head-on impact at 0.3 m/s against the analytic Hertz (or linear) solution.\n",
+              ns_per_particle_step);
   return 0;
 }
