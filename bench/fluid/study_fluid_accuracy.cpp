@@ -37,6 +37,7 @@ namespace {
 // The mkm180 case (examples/channel/main.cpp, preset mkm180), SI units.
 constexpr double nu = 1e-6, delta = 0.025, u_tau = 180.0 * nu / delta;  // 0.0072 m/s
 constexpr double T = delta / u_tau;                                      // time unit, s
+constexpr double ub = 15.68 * u_tau;                                     // MKM 180 bulk velocity
 constexpr double cfl = 0.8;
 constexpr int sample_every = 10;
 
@@ -75,12 +76,15 @@ std::string cpu_model() {
   return "unknown CPU";
 }
 
+/// MKM's box (2 pi delta x 2 delta x pi delta), first cell at y+ = 0.9, geometric grading.
+Grid mkm180_grid(int nx, int ny, int nz) {
+  return Grid(2.0 * M_PI * delta, 2.0 * delta, M_PI * delta, nx, ny, nz, ld::grid::GeometricStretching{1.0, 0.9 * nu / u_tau});
+}
+
 template <class Sgs, class Scheme>
 void run(Row& r, Sgs sgs, double spinup_T, double average_T, const ld::examples::ChannelDns& dns) {
   using Flow = fl::ChannelFlow<Grid, Sgs, fl::forcing::ConstantFlowRate, Scheme>;
-  const double ub = 15.68 * u_tau;  // MKM 180 bulk velocity
-  Grid grid(2.0 * M_PI * delta, 2.0 * delta, M_PI * delta, r.c.nx, r.c.ny, r.c.nz,
-            ld::grid::GeometricStretching{1.0, 0.9 * nu / u_tau});
+  const Grid grid = mkm180_grid(r.c.nx, r.c.ny, r.c.nz);
   Flow flow(grid, fl::FluidProperties{1000.0, nu}, sgs, fl::forcing::ConstantFlowRate{ub});
   flow.set_turbulent(ub, u_tau, 0.25, 12345);
   fl::Statistics half[2] = {fl::Statistics(r.c.ny), fl::Statistics(r.c.ny)};
@@ -136,9 +140,8 @@ struct AbTiming {
 AbTiming ab_timing(int nx, int ny, int nz, int rounds = 11, int steps = 20) {
   AbTiming a{nx, ny, nz, rounds, steps};
   a.load_start = load_average();
-  const double ub = 15.68 * u_tau;
   auto make = [&]<class Scheme>(Scheme) {
-    Grid grid(2.0 * M_PI * delta, 2.0 * delta, M_PI * delta, nx, ny, nz, ld::grid::GeometricStretching{1.0, 0.9 * nu / u_tau});
+    const Grid grid = mkm180_grid(nx, ny, nz);
     fl::ChannelFlow<Grid, fl::sgs::Wale, fl::forcing::ConstantFlowRate, Scheme> f(grid, fl::FluidProperties{1000.0, nu},
                                                                                    fl::sgs::Wale{0.325}, fl::forcing::ConstantFlowRate{ub});
     f.set_turbulent(ub, u_tau, 0.25, 12345);

@@ -59,6 +59,24 @@ std::vector<std::pair<std::string, std::string>> preset_list() {
           {"bench64", "the OpenFOAM peer's case: 64^3, first cell 5.95e-5 m, U = 0.294 m/s, dt = 3.5e-3 s, WALE"}};
 }
 
+/// Moser-Kim-Mansour's box (2 pi delta x 2 delta x pi delta, delta = 25 mm of water) at Re_tau,
+/// held at the DNS bulk velocity U_b+, first cell at y+ = 0.9, CFL 0.8 (dt+ ~ 0.2: the
+/// near-wall v/dy limit rules), spin-up and averaging of `turnovers` delta/u_tau each (from the
+/// vortex-pair start, transition takes ~1.5 delta/u_tau).
+void mkm_box(Params& p, double re_tau, double u_bulk_plus, int nx, int ny, int nz, double turnovers) {
+  const double delta = 0.025, u_tau = re_tau * p.nu / delta;
+  p.lx = 2.0 * M_PI * delta;
+  p.ly = 2.0 * delta;
+  p.lz = M_PI * delta;
+  p.nx = nx, p.ny = ny, p.nz = nz;
+  p.first_cell = 0.9 * p.nu / u_tau;
+  p.u_bulk = u_bulk_plus * u_tau;
+  p.u_tau_guess = u_tau;
+  p.cfl = 0.8;
+  p.t_spinup = p.t_average = turnovers * delta / u_tau;
+  p.sample_every = 10;
+}
+
 Params make_preset(const ld::io::CommandLine& cl) {
   Params p;
   p.preset = cl.preset();
@@ -70,33 +88,11 @@ Params make_preset(const ld::io::CommandLine& cl) {
     p.sample_every = 1;
     p.vtk_snapshots = 1;
   } else if (p.preset == "mkm395") {
-    const double delta = 0.025, u_tau = 395.0 * p.nu / delta;  // 0.0158 m/s
-    p.lx = 2.0 * M_PI * delta;
-    p.ly = 2.0 * delta;
-    p.lz = M_PI * delta;
-    p.nx = 72, p.ny = 96, p.nz = 72;                 // dx+ = 34.5, dz+ = 17.2
-    p.first_cell = 0.9 * p.nu / u_tau;               // dy1+ = 0.9
-    p.u_bulk = 17.55 * u_tau;                        // MKM 395 bulk velocity
-    p.u_tau_guess = u_tau;
-    p.cfl = 0.8;                                     // dt+ ~ 0.2: the near-wall v/dy limit rules
-    p.t_spinup = 10.0 * delta / u_tau;               // from the vortex-pair start: transition at ~1.5 delta/u_tau
-    p.t_average = 10.0 * delta / u_tau;
-    p.sample_every = 10;
+    mkm_box(p, 395.0, 17.55, 72, 96, 72, 10.0);      // dx+ = 34.5, dz+ = 17.2
     p.checkpoint_every = 2.0;
   } else if (p.preset == "mkm180") {
-    const double delta = 0.025, u_tau = 180.0 * p.nu / delta;  // 0.0072 m/s
-    p.lx = 2.0 * M_PI * delta;
-    p.ly = 2.0 * delta;
-    p.lz = M_PI * delta;
-    p.nx = 48, p.ny = 64, p.nz = 48;                 // dx+ = 23.6, dz+ = 11.8
-    p.first_cell = 0.9 * p.nu / u_tau;               // dy1+ = 0.9
-    p.u_bulk = 15.68 * u_tau;                        // MKM 180 bulk velocity
-    p.u_tau_guess = u_tau;
+    mkm_box(p, 180.0, 15.68, 48, 64, 48, 7.0);       // dx+ = 23.6, dz+ = 11.8
     p.amplitude = 0.25;
-    p.cfl = 0.8;
-    p.t_spinup = 7.0 * delta / u_tau;
-    p.t_average = 7.0 * delta / u_tau;
-    p.sample_every = 10;
     p.checkpoint_every = 4.0;
   } else if (p.preset == "paper-case1" || p.preset == "paper-case2") {
     p.nx = 150, p.ny = 150, p.nz = 160;

@@ -499,10 +499,10 @@ class System {
   /// advances when it touches) because a mispredicted branch per entry cost more than the law.
   struct PairBatch {
     static constexpr int capacity = 64;
-    alignas(64) std::uint32_t i[capacity + 1], j[capacity + 1], k[capacity + 1];
-    alignas(64) double d[3][capacity + 1], r2[capacity + 1];
+    alignas(64) std::uint32_t i[capacity], j[capacity], k[capacity];
+    alignas(64) double d[3][capacity], r2[capacity];
     alignas(64) double f[3][capacity], ti[3][capacity], tj[3][capacity];
-    history_type h[capacity + 1];  // copied in and out by the scalar passes, so that the
+    history_type h[capacity];  // copied in and out by the scalar passes, so that the
                                    // vectorised loop sees plain strided members
   };
 
