@@ -52,6 +52,10 @@ struct Params {
   long long grains = 40000;
   double pile_radius = 0.025, pile_x = 0.05;  // m, centre from the inlet
   double pour_packing = 0.33;                 // solid fraction of the random fill before settling
+  // The paper: grains leave at the outlet, none enter. recirculate = 1 makes the grains
+  // periodic in x like the fluid (those leaving re-enter at the inlet): an isolated dune in
+  // its own downstream flux, the dune of an infinite train spaced lx apart.
+  bool recirculate = false;
   double t_pour = 0.3;                        // s in still water
   // phases, s
   double t_spinup = 2.0, t_end = 24.0;
@@ -136,6 +140,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   D("expected_tc", p.expected_tc), D("fixed_bed", p.fixed_bed), D("fixed_bed_mass", p.fixed_bed_mass);
   p.grains = cl.get_int("grains", p.grains);
   p.seed = cl.get_int("seed", p.seed);
+  p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0) != 0;
   p.spinup_from = cl.get_string("spinup_from", p.spinup_from);
   ld::require_positive("lx", p.lx), ld::require_positive("ly", p.ly), ld::require_positive("lz", p.lz);
   ld::require_at_least("grains", p.grains, 1);
@@ -175,10 +180,14 @@ Grains make_grains(const Params& p) {
   ld::dem::SystemConfig cfg;
   cfg.domain.lo = ld::Vec3::Zero();
   cfg.domain.hi = ld::Vec3(p.lx, p.ly, p.lz);
-  cfg.domain.periodic = {false, false, true};  // z periodic like the fluid; x open
-  cfg.walls = {ld::dem::PlaneWall::floor(0.0), ld::dem::PlaneWall::lid(p.ly),
-               ld::dem::PlaneWall{ld::Vec3::Zero(), ld::Vec3::UnitX(), ld::Vec3::Zero()}};  // inlet: none enter or leave
-  cfg.outflow = ld::dem::Outflow{true, 0, p.lx};  // free exit at the outlet
+  cfg.walls = {ld::dem::PlaneWall::floor(0.0), ld::dem::PlaneWall::lid(p.ly)};
+  if (p.recirculate) {
+    cfg.domain.periodic = {true, false, true};  // x and z periodic like the fluid
+  } else {
+    cfg.domain.periodic = {false, false, true};  // z periodic like the fluid; x open
+    cfg.walls.push_back(ld::dem::PlaneWall{ld::Vec3::Zero(), ld::Vec3::UnitX(), ld::Vec3::Zero()});  // inlet: none enter or leave
+    cfg.outflow = ld::dem::Outflow{true, 0, p.lx};  // free exit at the outlet
+  }
   cfg.gravity = ld::Vec3(0.0, -ld::constants::standard_gravity, 0.0);  // buoyancy comes from PressureGradient
   ld::dem::contact::HertzMindlin law;
   law.youngs_modulus = p.youngs, law.poisson_ratio = p.poisson, law.restitution = p.restitution, law.friction = p.friction;
@@ -387,7 +396,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   std::vector<double> planes;
   for (double f : {-0.5, 0.0, 0.5, 1.0}) planes.push_back(p.pile_x + f * p.pile_radius);
   ld::analysis::PlaneFluxCounter flux(planes, p.flux_interval, 0.0);
-  flux.set_outlet(p.lx);
+  if (p.recirculate) flux.set_period(p.lx);
+  else flux.set_outlet(p.lx);
   std::vector<std::uint64_t> initial_ids;
   std::vector<double> initial_xyz;  // by initial index
   double pour_wall = 0.0;
@@ -739,7 +749,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       horn_r.push_back(pol.radius);
       horn_phi.push_back(pol.phi_deg);
       const auto td = ld::analysis::travel_distances(std::span<const double>(tr.x.data(), m + 1),
-                                                     std::span<const double>(tr.z.data(), m + 1), p.lz);
+                                                     std::span<const double>(tr.z.data(), m + 1), p.lz,
+                                                     p.recirculate ? p.lx : 0.0);
       dz_path.push_back(td.path_dz / l_drag), dx_path.push_back(td.path_dx / l_drag);
       dz_net.push_back(td.net_dz / l_drag), dx_net.push_back(td.net_dx / l_drag);
       if (td.path_dx > 0) ratio.push_back(td.path_dz / td.path_dx);
@@ -866,6 +877,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       if (it == x_start.end()) continue;
       ld::Vec3 dxv = pa.get<ld::dem::field::Position>(i) - it->second;
       dxv.z() -= p.lz * std::round(dxv.z() / p.lz);  // periodic z
+      if (p.recirculate) dxv.x() -= p.lx * std::round(dxv.x() / p.lx);
       fixed_disp = std::max(fixed_disp, dxv.cwiseAbs().maxCoeff());
     }
     ld::io::CsvTable prof({"station", "x_over_L", "y", "y_d_over_delta", "u_mean_over_ustar", "uu_plus", "vv_plus", "minus_uv_plus"});
@@ -976,6 +988,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   params.set("restitution", p.restitution).set("friction", p.friction).set("rolling", p.rolling).set("dem_dt", p.dem_dt);
   params.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
   params.set("t_spinup", p.t_spinup).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
+  params.set("recirculate", p.recirculate);
   params.set("bed_bin", p.bed_bin).set("threshold", p.threshold).set("cfl", p.cfl).set("seed", p.seed);
   summary.set("parameters", params);
   ld::examples::write_summary(out, summary);
@@ -987,7 +1000,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     r << "# lesdem-barchan report: preset `" << p.preset << "`\n\n";
     r << "Run " << (stopped_early ? "**stopped early** (max_wall_minutes) at " : "completed at ") << num(t_final) << " s of coupled time";
     if (std::isfinite(tc)) r << " = " << num(t_final / tc) << " t_c";
-    r << "; " << initial_ids.size() << " grains poured, " << grains.size() << " left at the end. "
+    r << "; " << initial_ids.size() << " grains poured, " << grains.size() << " in the channel at the end"
+      << (p.recirculate ? " (recirculating: grains leaving at the outlet re-enter at the inlet; the paper: none enter). "
+                        : ". ")
       << "Wall time " << num(run_wall) << " s over all sessions (spin-up " << num(spin.wall) << " s, pour " << num(pour_wall)
       << " s, coupled " << num(st.wall_coupled) << " s, fixed bed " << num(fixed_wall) << " s) on " << ld::max_threads()
       << " thread(s).\n\n";
@@ -1048,7 +1063,7 @@ int main(int argc, char** argv) {
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
       "  rolling friction restitution youngs dem_dt grains pile_radius pile_x pour_packing t_pour t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
-      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from\n",
+      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();

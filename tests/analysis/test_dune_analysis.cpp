@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -346,6 +347,51 @@ TEST_CASE("plane flux counter counts crossings exactly, with removal at the outl
   CHECK_THROWS_AS(fc.update(100.0, dup, std::vector<double>(6, 0.0)), lesdem::Error);
 }
 
+TEST_CASE("plane flux counter with an x period counts recirculating grains downstream", "[analysis][flux]") {
+  // Period 1: grains move +0.07 per frame and wrap at x = 1; planes at 0.05, 0.5, 0.97.
+  const double L = 1.0, v = 0.07;
+  PlaneFluxCounter fc({0.05, 0.5, 0.97}, 1.0);
+  fc.set_period(L);
+  const std::vector<std::uint64_t> ids{3, 8};
+  const double x0[2] = {0.013, 0.615};  // no frame lands exactly on a plane
+  const int frames = 60;  // 60 x 0.07 = 4.2 periods travelled by each grain
+  for (int f = 0; f < frames; ++f) {
+    std::vector<double> pos;
+    for (int g = 0; g < 2; ++g) pos.insert(pos.end(), {std::fmod(x0[g] + v * f, L), 0.0, 0.0});
+    fc.update(0.1 * f, ids, pos);
+  }
+  // Each plane crossed once per period by each grain, never upstream.
+  for (std::size_t p = 0; p < 3; ++p) {
+    double want = 0;
+    const double xp = fc.planes()[p];
+    for (int g = 0; g < 2; ++g) want += std::floor(x0[g] + v * (frames - 1) - xp + 1.0) - std::floor(x0[g] - xp + 1.0);
+    double up = 0;
+    for (std::size_t m = 0; m < fc.intervals(); ++m) up += fc.up(p, m);
+    INFO("plane " << p);
+    CHECK(fc.total_net(p) == want);
+    CHECK(up == 0.0);
+  }
+  // Without the period the wraps read as upstream crossings.
+  PlaneFluxCounter bounded({0.5}, 1.0);
+  for (int f = 0; f < frames; ++f) {
+    const std::vector<double> pos{std::fmod(x0[0] + v * f, L), 0.0, 0.0};
+    bounded.update(0.1 * f, std::vector<std::uint64_t>{3}, pos);
+  }
+  CHECK(bounded.total_net(0) <= 1.0);
+  CHECK_THROWS_AS(fc.set_period(0.0), lesdem::Error);
+  // The period survives a checkpoint.
+  lesdem::io::CheckpointWriter w;
+  fc.save(w, "f/");
+  const auto file = std::filesystem::temp_directory_path() / "lesdem_flux_period.bin";
+  w.write(file);
+  PlaneFluxCounter back({0.05, 0.5, 0.97}, 1.0);
+  back.load(lesdem::io::CheckpointReader(file), "f/");
+  std::filesystem::remove(file);
+  const std::vector<double> a{0.95, 0.0, 0.0, 0.5, 0.0, 0.0}, b{0.03, 0.0, 0.0, 0.56, 0.0, 0.0};
+  back.update(100.0, ids, a);
+  CHECK(back.update(100.1, ids, b).size() == 1);  // grain 3 wraps past 0.97 only; 8 crosses nothing
+}
+
 TEST_CASE("kernel density of a Gaussian sample matches the normal density", "[analysis][stats]") {
   std::mt19937 rng(42);
   std::normal_distribution<double> nd(1.0, 0.5);
@@ -412,6 +458,12 @@ TEST_CASE("polar positions follow the paper's convention; fits and travel distan
   CHECK(td.path_dz == Approx(0.01));
   CHECK(td.net_dx == Approx(0.01));
   CHECK(td.path_dx == Approx(0.03));
+  // A grain recirculating in x (period 0.14): leaves at the outlet, re-enters at the inlet.
+  const std::vector<double> rx{0.13, 0.138, 0.004, 0.01}, rz{0.02, 0.02, 0.021, 0.021};
+  const TravelDistances trc = travel_distances(rx, rz, 0.06, 0.14);
+  CHECK(trc.net_dx == Approx(0.02));
+  CHECK(trc.path_dx == Approx(0.02));
+  CHECK(travel_distances(rx, rz, 0.06).path_dx == Approx(0.008 + 0.134 + 0.006));  // without the period
   // Force components of selected grains (interleaved 3-vectors).
   const std::vector<double> F{1, 2, 3, 4, 5, 6, 7, 8, 9};
   CHECK(vector_component(F, 2) == std::vector<double>{3, 6, 9});

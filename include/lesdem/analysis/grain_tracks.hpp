@@ -78,10 +78,10 @@ class GrainTracks {
     if (it == slot_.end()) throw Error("grain track id", std::to_string(id), "an id given to GrainTracks");
     return tracks_[it->second];
   }
-  /// Distances travelled (net and path, z by minimum image when period_z > 0).
-  TravelDistances distances(std::uint64_t id, double period_z = 0.0) const {
+  /// Distances travelled (net and path; z, x by minimum image when period_z, period_x > 0).
+  TravelDistances distances(std::uint64_t id, double period_z = 0.0, double period_x = 0.0) const {
     const Track& tr = track(id);
-    return travel_distances(tr.x, tr.z, period_z);
+    return travel_distances(tr.x, tr.z, period_z, period_x);
   }
 
   /// Long-format table: id, t, x, y, z (one row per record), for the listed ids or all.

@@ -36,8 +36,11 @@ struct CrossingEvent {
 /// when an outlet is set, it crossed every plane in (x_old, outlet]. Grains that appear
 /// (inserted) are not counted. Crossing times are interpolated linearly between frames and
 /// binned into intervals [t0 + m dt, t0 + (m+1) dt). Only x matters, so periodic wrapping
-/// of z (or y) never creates a false crossing. Frames must be close enough that a grain
-/// does not cross the same plane twice between them (one DEM output per fluid step is).
+/// of z (or y) never creates a false crossing. With an x period set (grains that leave at
+/// the outlet re-enter at the inlet), x displacements are taken by the minimum image, so a
+/// wrapping grain crosses the planes it really passed, downstream. Frames must be close
+/// enough that a grain does not cross the same plane twice between them (one DEM output per
+/// fluid step is) and, with a period, moves less than half of it.
 class PlaneFluxCounter {
  public:
   /// \param planes x positions, m (any order, distinct)
@@ -51,6 +54,13 @@ class PlaneFluxCounter {
 
   /// Grains that vanish crossed every plane up to this outlet position (m); default none.
   void set_outlet(double x_outlet) { outlet_ = x_outlet; }
+
+  /// Grains are periodic in x with this period (m, > 0): x moves by the minimum image and a
+  /// plane x_p is also crossed at x_p +- period. Default none (x bounded).
+  void set_period(double period_x) {
+    require_positive("flux counter x period", period_x);
+    period_ = period_x;
+  }
 
   /// Feeds a frame: ids (N, stable global ids), positions interleaved x y z (3N), masses
   /// (N, kg; may be empty: counts only). The first frame only initialises. Returns the
@@ -148,6 +158,7 @@ class PlaneFluxCounter {
     w.put(prefix + "interval", interval_);
     w.put(prefix + "t0", t0_);
     w.put(prefix + "outlet", outlet_);
+    w.put(prefix + "period", period_);
     w.put(prefix + "t_prev", t_prev_);
     w.put(prefix + "has_frame", static_cast<std::int64_t>(has_frame_));
     std::vector<std::uint64_t> ids(prev_.size());
@@ -176,6 +187,7 @@ class PlaneFluxCounter {
       throw Error("checkpoint flux counter '" + prefix + "' in " + r.path(), "other planes or interval",
                   "the planes, interval and t0 of the counter being restored");
     outlet_ = r.get_double(prefix + "outlet");
+    period_ = r.contains(prefix + "period") ? r.get_double(prefix + "period") : 0.0;
     t_prev_ = r.get_double(prefix + "t_prev");
     has_frame_ = r.get_int64(prefix + "has_frame") != 0;
     const auto ids = r.get_vector<std::uint64_t>(prefix + "prev_id");
@@ -215,31 +227,35 @@ class PlaneFluxCounter {
 
   void crossings(const Grain& g, double x_new, std::ptrdiff_t index, double t) {
     const double x_old = g.x;
+    if (period_ > 0.0) x_new = x_old + (x_new - x_old - period_ * std::round((x_new - x_old) / period_));
     if (x_new == x_old) return;
-    for (std::size_t p = 0; p < planes_.size(); ++p) {
-      const double xp = planes_[p];
-      int dir = 0;
-      if (x_old < xp && xp <= x_new) dir = +1;
-      else if (x_new < xp && xp <= x_old) dir = -1;
-      if (!dir) continue;
-      const double tc = t_prev_ + (xp - x_old) / (x_new - x_old) * (t - t_prev_);
-      const double fm = std::floor((tc - t0_) / interval_);
-      if (fm < 0.0) continue;  // before the first interval
-      const auto m = static_cast<std::size_t>(fm);
-      while (down_.size() <= m) {
-        down_.emplace_back(planes_.size(), 0.0);
-        up_.emplace_back(planes_.size(), 0.0);
-        mass_.emplace_back(planes_.size(), 0.0);
+    const int images = period_ > 0.0 ? 1 : 0;
+    for (std::size_t p = 0; p < planes_.size(); ++p)
+      for (int k = -images; k <= images; ++k) {
+        const double xp = planes_[p] + k * period_;
+        int dir = 0;
+        if (x_old < xp && xp <= x_new) dir = +1;
+        else if (x_new < xp && xp <= x_old) dir = -1;
+        if (!dir) continue;
+        const double tc = t_prev_ + (xp - x_old) / (x_new - x_old) * (t - t_prev_);
+        const double fm = std::floor((tc - t0_) / interval_);
+        if (fm < 0.0) continue;  // before the first interval
+        const auto m = static_cast<std::size_t>(fm);
+        while (down_.size() <= m) {
+          down_.emplace_back(planes_.size(), 0.0);
+          up_.emplace_back(planes_.size(), 0.0);
+          mass_.emplace_back(planes_.size(), 0.0);
+        }
+        (dir > 0 ? down_ : up_)[m][p] += 1.0;
+        mass_[m][p] += dir * g.mass;
+        events_.push_back({p, g.id, tc, dir, index});
       }
-      (dir > 0 ? down_ : up_)[m][p] += 1.0;
-      mass_[m][p] += dir * g.mass;
-      events_.push_back({p, g.id, tc, dir, index});
-    }
   }
 
   std::vector<double> planes_;
   double interval_, t0_;
   double outlet_ = std::numeric_limits<double>::infinity();
+  double period_ = 0.0;  // x period, m (0: bounded)
   std::vector<Grain> prev_, cur_;
   double t_prev_ = 0.0;
   bool has_frame_ = false;

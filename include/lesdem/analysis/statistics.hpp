@@ -217,8 +217,9 @@ inline PolarPosition polar_about(double x, double z, double xc, double zc, doubl
 }
 
 /// Distances travelled by a grain in x and z along a sampled trajectory.
-/// net: |end - start| per component; path: sum of |increments| per component. z increments
-/// use the minimum image when period_z > 0 (grains crossing the periodic boundary).
+/// net: |end - start| per component; path: sum of |increments| per component. z (x)
+/// increments use the minimum image when period_z (period_x) > 0: grains crossing a
+/// periodic boundary.
 struct TravelDistances {
   /// |end - start| in x and z, m.
   ///@{
@@ -230,14 +231,15 @@ struct TravelDistances {
   ///@}
 };
 inline TravelDistances travel_distances(std::span<const double> x, std::span<const double> z,
-                                        double period_z = 0.0) {
+                                        double period_z = 0.0, double period_x = 0.0) {
   if (x.size() != z.size())
     throw Error("trajectory z length", std::to_string(z.size()), "x length (" + std::to_string(x.size()) + ")");
   TravelDistances t;
   double sx = 0.0, sz = 0.0;
   for (std::size_t i = 1; i < x.size(); ++i) {
-    const double ddx = x[i] - x[i - 1];
+    double ddx = x[i] - x[i - 1];
     double ddz = z[i] - z[i - 1];
+    if (period_x > 0.0) ddx -= period_x * std::round(ddx / period_x);
     if (period_z > 0.0) ddz -= period_z * std::round(ddz / period_z);
     sx += ddx, sz += ddz;
     t.path_dx += std::abs(ddx), t.path_dz += std::abs(ddz);
