@@ -47,6 +47,7 @@ struct Params {
   // grains (Table I)
   double d = 0.5e-3, rho_p = 2500.0, youngs = 5e6, poisson = 0.45, restitution = 0.1, friction = 0.6;
   double rolling = 0.05;  // mu_r of rolling::ConstantTorque (0 = none)
+  double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
   // pile
   long long grains = 40000;
@@ -107,7 +108,10 @@ Params make_preset(const ld::io::CommandLine& cl) {
     p.expansion_ratio = 0.0, p.first_cell = 5.0e-5;
     p.u_bulk = 0.272, p.u_tau_guess = 0.0168;
     p.grains = 5000, p.pile_radius = 0.0125, p.pile_x = 0.03;
-    p.t_spinup = 3.0, p.t_pour = 0.25, p.t_end = 3.5;
+    // The single-phase flow transitions at t ~ 2.9-3.4 s from the perturbed log law (u* 0.013
+    // -> 0.017 m/s): a 3 s spin-up imposed a transitional field at theta ~ 0.028. 7 s ends
+    // after the overshoot, u* ~ 0.0172 m/s (theta 0.040); ~28 wall s per simulated s.
+    p.t_spinup = 7.0, p.t_pour = 0.25, p.t_end = 3.5;
     p.frame_dt = 0.05, p.flux_interval = 0.13;
     p.vtk_dt = 0.5, p.vtk_fluid_dt = 2.5;
     p.expected_tc = 1.5;
@@ -133,7 +137,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   D("expansion_ratio", p.expansion_ratio), D("first_cell", p.first_cell), D("u_bulk", p.u_bulk);
   D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
   D("rolling", p.rolling), D("friction", p.friction), D("restitution", p.restitution), D("youngs", p.youngs);
-  D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
+  D("d_spread", p.d_spread), D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
   D("t_pour", p.t_pour), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
   D("flux_interval", p.flux_interval), D("vtk_dt", p.vtk_dt), D("vtk_fluid_dt", p.vtk_fluid_dt), D("bed_bin", p.bed_bin);
   D("threshold", p.threshold), D("checkpoint_minutes", p.checkpoint_minutes), D("max_wall_minutes", p.max_wall_minutes);
@@ -148,6 +152,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   ld::require_in_range("pile_x", p.pile_x, p.pile_radius, p.lx - p.pile_radius);
   if (2 * p.pile_radius >= p.lz) throw ld::Error("pile_radius", ld::detail::to_text(p.pile_radius), "< lz / 2");
   ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
+  ld::require_in_range("d_spread", p.d_spread, 0.0, 0.5, {true, false});
   ld::require_non_negative("t_spinup", p.t_spinup), ld::require_non_negative("t_pour", p.t_pour);
   ld::require_positive("t_end", p.t_end), ld::require_positive("frame_dt", p.frame_dt);
   ld::require_positive("vtk_dt", p.vtk_dt), ld::require_positive("vtk_fluid_dt", p.vtk_fluid_dt);
@@ -410,12 +415,13 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     const double vp = M_PI * p.d * p.d * p.d / 6.0;
     const double h_fill = 3.0 * static_cast<double>(p.grains) * vp / (p.pour_packing * M_PI * p.pile_radius * p.pile_radius);
     ld::examples::barchan::Cone cone{ld::Vec3(p.pile_x, 0.0, 0.5 * p.lz), p.pile_radius, std::min(h_fill, 0.9 * p.ly)};
-    auto spheres = ld::dem::insertion::random_fill(cone, static_cast<std::size_t>(p.grains), ld::dem::insertion::Diameters{p.d, p.d},
+    const ld::dem::insertion::Diameters diameters{p.d * (1.0 - p.d_spread), p.d * (1.0 + p.d_spread)};
+    auto spheres = ld::dem::insertion::random_fill(cone, static_cast<std::size_t>(p.grains), diameters,
                                                    static_cast<std::uint64_t>(p.seed), {}, 200000);
     if (spheres.size() < static_cast<std::size_t>(p.grains)) {  // the rest rains from a column above the cone
       ld::dem::insertion::Cylinder col{ld::Vec3(p.pile_x, 0.0, 0.5 * p.lz), 0.6 * p.pile_radius, cone.height, 0.95 * p.ly};
       auto more = ld::dem::insertion::random_fill(col, static_cast<std::size_t>(p.grains) - spheres.size(),
-                                                  ld::dem::insertion::Diameters{p.d, p.d}, static_cast<std::uint64_t>(p.seed + 1),
+                                                  diameters, static_cast<std::uint64_t>(p.seed + 1),
                                                   spheres, 200000);
       spheres.insert(spheres.end(), more.begin(), more.end());
     }
@@ -988,7 +994,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   params.set("restitution", p.restitution).set("friction", p.friction).set("rolling", p.rolling).set("dem_dt", p.dem_dt);
   params.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
   params.set("t_spinup", p.t_spinup).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
-  params.set("recirculate", p.recirculate);
+  params.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
   params.set("bed_bin", p.bed_bin).set("threshold", p.threshold).set("cfl", p.cfl).set("seed", p.seed);
   summary.set("parameters", params);
   ld::examples::write_summary(out, summary);
@@ -1061,7 +1067,7 @@ int main(int argc, char** argv) {
       argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
       preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
-      "  rolling friction restitution youngs dem_dt grains pile_radius pile_x pour_packing t_pour t_spinup t_end\n"
+      "  rolling friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate\n",
       [](const ld::io::CommandLine& cl) {
