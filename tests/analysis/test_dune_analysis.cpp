@@ -377,7 +377,7 @@ TEST_CASE("plane flux counter with an x period counts recirculating grains downs
     const std::vector<double> pos{std::fmod(x0[0] + v * f, L), 0.0, 0.0};
     bounded.update(0.1 * f, std::vector<std::uint64_t>{3}, pos);
   }
-  CHECK(bounded.total_net(0) <= 1.0);
+  CHECK(bounded.total_net(0) == 0.0);  // each of the 4 wraps cancels one of the 4 real crossings
   CHECK_THROWS_AS(fc.set_period(0.0), lesdem::Error);
   // The period survives a checkpoint.
   lesdem::io::CheckpointWriter w;
