@@ -445,6 +445,12 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     // --resume DIR: the fluid, the grains and every analysis state from DIR's last checkpoint.
     ld::io::CheckpointReader rd(resume_dir / "state.bin");
     rd.expect_string("barchan/preset", p.preset);
+    // The grains' x boundary is part of the scene: a run resumes with the one it ran with.
+    const bool was_recirculating = rd.contains("barchan/recirculate") && rd.get_int64("barchan/recirculate") != 0;
+    if (was_recirculating != p.recirculate)
+      throw ld::Error("recirculate", p.recirculate ? "1" : "0",
+                      std::string("the value of the run being resumed (") + (was_recirculating ? "1" : "0") + ", " +
+                          (resume_dir / "state.bin").string() + ")");
     // The DEM's and the coupler's whole state (histories, list order, re-sort schedule, the
     // previous field of Du/Dt): the resumed run continues bit-identically.
     grains.load(rd, "dem.");
@@ -555,6 +561,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     sim.fluid().save_checkpoint(fluid_file);
     ld::io::CheckpointWriter w;
     w.put("barchan/preset", p.preset);
+    w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));
     ld::examples::barchan::save_grains(w, "grains", grains);  // public state, for scripts
     grains.save(w, "dem.");                                   // everything, for --resume
     sim.coupling().save(w);

@@ -121,3 +121,11 @@ endif()
 if(NOT final_open LESS 300)
   message(FATAL_ERROR "open-outlet run kept all ${final_open} grains: the pile at the outlet should lose some")
 endif()
+# A run resumes with the grains' x boundary it ran with: resuming the recirculating run with
+# the open outlet is refused with an error naming the parameter.
+execute_process(COMMAND ${EXE} --preset smoke --threads 1 --quiet --resume ${OUT}_recirc --out ${OUT}_recirc_open
+                        --set pile_x=0.034 --set recirculate=0 --set t_end=0.05
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "recirculate")
+  message(FATAL_ERROR "resuming a recirculating run with recirculate=0 was not refused (rc ${rc}): ${err}")
+endif()
