@@ -42,17 +42,22 @@ def census(run, n, floor, contact, threshold):
     x, v = g["Points"], g["velocity"]
     on = x[:, 1] < floor
     xf, vf = x[on][:, [0, 2]], v[on]
-    d2 = ((xf[:, None, :] - xf[None, :, :]) ** 2).sum(-1)
-    neighbours = (d2 < contact * contact).sum(1) - 1
+    # Neighbour counts in row blocks: the paper cases have ~10^4 floor grains (a full N x N
+    # distance matrix would need gigabytes).
+    neighbours = np.empty(len(xf), dtype=int)
+    for i in range(0, len(xf), 2048):
+        d2 = ((xf[i:i + 2048, None, :] - xf[None, :, :]) ** 2).sum(-1)
+        neighbours[i:i + 2048] = (d2 < contact * contact).sum(1) - 1
     speed = np.linalg.norm(vf, axis=1)
-    row = {"snapshot": n, "grains": len(x), "on_floor": int(on.sum())}
+    groups = []
     for lo, hi in GROUPS:
         m = (neighbours >= lo) & (neighbours <= hi)
-        row[f"{lo}-{hi if hi < 1 << 30 else ''}"] = (int(m.sum()), float(np.median(speed[m])) * 1e3 if m.any() else float("nan"),
-                                                    float(vf[m, 0].mean()) * 1e3 if m.any() else float("nan"))
+        nan = float("nan")
+        groups.append((int(m.sum()), float(np.median(speed[m])) * 1e3 if m.any() else nan,
+                       float(vf[m, 0].mean()) * 1e3 if m.any() else nan))
     bed = os.path.join(run, f"bed_{n}.vti")
-    row["footprint_volume_m3"] = footprint_volume(bed, threshold) if os.path.exists(bed) else float("nan")
-    return row
+    volume = footprint_volume(bed, threshold) if os.path.exists(bed) else float("nan")
+    return {"grains": len(x), "on_floor": int(on.sum()), "groups": groups, "footprint_volume_m3": volume}
 
 
 def main():
@@ -68,8 +73,7 @@ def main():
           + " | footprint volume m3")
     for n in ns:
         r = census(a.run, n, a.floor, a.contact, a.threshold)
-        cells = [r[k] for k in r if "-" in k and k != "footprint_volume_m3"]
-        print(f"{n} | {r['grains']} | {r['on_floor']} | " + " | ".join(f"{c[0]}, {c[1]:.2g}, {c[2]:.2g}" for c in cells)
+        print(f"{n} | {r['grains']} | {r['on_floor']} | " + " | ".join(f"{c[0]}, {c[1]:.2g}, {c[2]:.2g}" for c in r["groups"])
               + f" | {r['footprint_volume_m3']:.3g}")
 
 
