@@ -58,6 +58,11 @@ struct Params {
   // its own downstream flux, the dune of an infinite train spaced lx apart.
   bool recirculate = false;
   double t_pour = 0.3;                        // s in still water
+  // The single-phase field is imposed on a pile it does not know (the LES carries no void
+  // fraction), so at t = 0 it blows through the pile and shoves its base. t_hold > 0 holds
+  // the grains in place (as the fixed-bed mode does) for that long first, while the two-way
+  // drag stops the through-flow, then releases them; t = 0 is the release. 0 = the paper's.
+  double t_hold = 0.0;
   // phases, s
   double t_spinup = 2.0, t_end = 24.0;
   double frame_dt = 0.05;      // analysis frames (bed map, dune, tracks)
@@ -138,7 +143,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
   D("rolling", p.rolling), D("friction", p.friction), D("restitution", p.restitution), D("youngs", p.youngs);
   D("d_spread", p.d_spread), D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
-  D("t_pour", p.t_pour), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
+  D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
   D("flux_interval", p.flux_interval), D("vtk_dt", p.vtk_dt), D("vtk_fluid_dt", p.vtk_fluid_dt), D("bed_bin", p.bed_bin);
   D("threshold", p.threshold), D("checkpoint_minutes", p.checkpoint_minutes), D("max_wall_minutes", p.max_wall_minutes);
   D("expected_tc", p.expected_tc), D("fixed_bed", p.fixed_bed), D("fixed_bed_mass", p.fixed_bed_mass);
@@ -154,6 +159,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
   ld::require_in_range("d_spread", p.d_spread, 0.0, 0.5, {true, false});
   ld::require_non_negative("t_spinup", p.t_spinup), ld::require_non_negative("t_pour", p.t_pour);
+  ld::require_non_negative("t_hold", p.t_hold);
   ld::require_positive("t_end", p.t_end), ld::require_positive("frame_dt", p.frame_dt);
   ld::require_positive("vtk_dt", p.vtk_dt), ld::require_positive("vtk_fluid_dt", p.vtk_fluid_dt);
   ld::require_positive("bed_bin", p.bed_bin), ld::require_positive("threshold", p.threshold);
@@ -181,6 +187,45 @@ Grid make_grid(const Params& p) {
   return Grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{p.expansion_ratio, p.first_cell});
 }
 
+const ld::Vec3 gravity(0.0, -ld::constants::standard_gravity, 0.0);
+
+// Multiplies every grain's mass and inertia by `factor` and stops it: a large factor (with
+// gravity off) freezes the bed for the fixed-bed mode and the hold before release, its
+// inverse releases it.
+void scale_grain_inertia(Grains& grains, double factor) {
+  auto& pa = grains.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    pa.get<ld::dem::field::Mass>(i) *= factor;
+    pa.get<ld::dem::field::Inertia>(i) *= factor;
+    pa.get<ld::dem::field::Velocity>(i).setZero();
+    pa.get<ld::dem::field::Omega>(i).setZero();
+  }
+}
+
+// The positions of a frozen bed when it was frozen (by id: storage order changes at
+// re-sorts) and the largest displacement since, per component, minimum image in z (and in x
+// for recirculating grains): what the fixed-bed mode and the hold report.
+struct FrozenBedCheck {
+  std::map<std::uint64_t, ld::Vec3> x_start;
+  explicit FrozenBedCheck(const Grains& grains) {
+    const auto& pa = grains.particles();
+    for (std::size_t i = 0; i < pa.size(); ++i) x_start[pa.get<ld::dem::field::GlobalId>(i)] = pa.get<ld::dem::field::Position>(i);
+  }
+  double max_displacement(const Grains& grains, const Params& p) const {
+    const auto& pa = grains.particles();
+    double d = 0.0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      const auto it = x_start.find(pa.get<ld::dem::field::GlobalId>(i));
+      if (it == x_start.end()) continue;
+      ld::Vec3 dxv = pa.get<ld::dem::field::Position>(i) - it->second;
+      dxv.z() -= p.lz * std::round(dxv.z() / p.lz);
+      if (p.recirculate) dxv.x() -= p.lx * std::round(dxv.x() / p.lx);
+      d = std::max(d, dxv.cwiseAbs().maxCoeff());
+    }
+    return d;
+  }
+};
+
 Grains make_grains(const Params& p) {
   ld::dem::SystemConfig cfg;
   cfg.domain.lo = ld::Vec3::Zero();
@@ -193,7 +238,7 @@ Grains make_grains(const Params& p) {
     cfg.walls.push_back(ld::dem::PlaneWall{ld::Vec3::Zero(), ld::Vec3::UnitX(), ld::Vec3::Zero()});  // inlet: none enter or leave
     cfg.outflow = ld::dem::Outflow{true, 0, p.lx};  // free exit at the outlet
   }
-  cfg.gravity = ld::Vec3(0.0, -ld::constants::standard_gravity, 0.0);  // buoyancy comes from PressureGradient
+  cfg.gravity = gravity;  // buoyancy comes from PressureGradient
   ld::dem::contact::HertzMindlin law;
   law.youngs_modulus = p.youngs, law.poisson_ratio = p.poisson, law.restitution = p.restitution, law.friction = p.friction;
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling});
@@ -397,7 +442,12 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   ld::analysis::BedHeightMap map(bed_grid(p));
   ld::analysis::DuneOptions dopt;
   dopt.threshold = p.threshold;
-  ld::analysis::DuneTracker tracker;
+  // Stability measured to the bed map's resolution: a band of 10 % plus one bin, on trailing
+  // means over 5 frames (a horn of a few bins flickers by one bin from frame to frame).
+  ld::analysis::DuneTrackerOptions topt;
+  topt.stable_margin = p.bed_bin;
+  topt.stable_window = 5;
+  ld::analysis::DuneTracker tracker(topt);
   std::vector<double> planes;
   for (double f : {-0.5, 0.0, 0.5, 1.0}) planes.push_back(p.pile_x + f * p.pile_radius);
   ld::analysis::PlaneFluxCounter flux(planes, p.flux_interval, 0.0);
@@ -405,7 +455,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   else flux.set_outlet(p.lx);
   std::vector<std::uint64_t> initial_ids;
   std::vector<double> initial_xyz;  // by initial index
-  double pour_wall = 0.0;
+  double pour_wall = 0.0, hold_wall = 0.0, hold_disp = NAN;
   ld::analysis::DuneGeometry pile_geom;
   std::vector<double> pile_profile_r, pile_profile_h;
 
@@ -440,6 +490,23 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     w.write(pile_file);
     // Phase 3 starts: the spin-up field replaces the still water.
     sim.fluid().load_checkpoint(spin.file);
+    if (p.t_hold > 0) {
+      // The pile held in place while the imposed field adjusts to it, then released at rest.
+      const double w1 = ld::wall_seconds(), th0 = sim.fluid().time();
+      const FrozenBedCheck frozen(grains);
+      scale_grain_inertia(grains, p.fixed_bed_mass);
+      grains.set_gravity(ld::Vec3::Zero());
+      ld::ProgressReporter hprog(std::cerr, 0.0, p.t_hold, p.preset + " hold", progress_options(cl));
+      while (sim.fluid().time() - th0 < p.t_hold - 1e-12) {
+        sim.step();
+        hprog.update(sim.fluid().time() - th0, sim.steps(), "pile held");
+      }
+      hprog.finish(sim.fluid().time() - th0, sim.steps(), "pile held");
+      hold_disp = frozen.max_displacement(grains, p);
+      scale_grain_inertia(grains, 1.0 / p.fixed_bed_mass);
+      grains.set_gravity(gravity);
+      hold_wall = ld::wall_seconds() - w1;
+    }
     st.t0 = sim.fluid().time();
   } else {
     // --resume DIR: the fluid, the grains and every analysis state from DIR's last checkpoint.
@@ -470,6 +537,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     st.steps_coupled = rd.get_int64("run/steps_coupled");
     st.tracked_id = rd.get_uint64("run/tracked_id");
     pour_wall = rd.get_double("run/pour_wall");
+    hold_wall = rd.contains("run/hold_wall") ? rd.get_double("run/hold_wall") : 0.0;
+    hold_disp = rd.contains("run/hold_disp") ? rd.get_double("run/hold_disp") : NAN;
     spin.wall = rd.get_double("run/spinup_wall");
     spin.u_tau = rd.get_double("run/spinup_u_tau");
     spin.time = rd.contains("run/spinup_time") ? rd.get_double("run/spinup_time") : 0.0;
@@ -580,6 +649,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     w.put("run/steps_coupled", static_cast<std::int64_t>(st.steps_coupled));
     w.put("run/tracked_id", st.tracked_id);
     w.put("run/pour_wall", pour_wall);
+    w.put("run/hold_wall", hold_wall);
+    w.put("run/hold_disp", hold_disp);
     w.put("run/spinup_wall", spin.wall);
     w.put("run/spinup_u_tau", spin.u_tau);
     w.put("run/spinup_time", spin.time);
@@ -849,15 +920,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double u_star_ref = spin.u_tau;
   if (p.fixed_bed > 0 && final_geom.found && !stopped_early) {
     const double w0 = ld::wall_seconds();
-    auto& pa = grains.particles();
-    std::map<std::uint64_t, ld::Vec3> x_start;  // by id: storage order changes at re-sorts
-    for (std::size_t i = 0; i < pa.size(); ++i) x_start[pa.get<ld::dem::field::GlobalId>(i)] = pa.get<ld::dem::field::Position>(i);
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      pa.get<ld::dem::field::Mass>(i) *= p.fixed_bed_mass;
-      pa.get<ld::dem::field::Inertia>(i) *= p.fixed_bed_mass;
-      pa.get<ld::dem::field::Velocity>(i).setZero();
-      pa.get<ld::dem::field::Omega>(i).setZero();
-    }
+    const FrozenBedCheck frozen(grains);
+    scale_grain_inertia(grains, p.fixed_bed_mass);
     grains.set_gravity(ld::Vec3::Zero());
     const auto& fg = sim.fluid().grid();
     const int ny = fg.ny(), nxg = fg.nx(), nzg = fg.nz();
@@ -884,15 +948,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       fprog.update(sim.time() - t_fix0, sim.steps());
     }
     fprog.finish(sim.time() - t_fix0, sim.steps());
-    fixed_disp = 0.0;
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      const auto it = x_start.find(pa.get<ld::dem::field::GlobalId>(i));
-      if (it == x_start.end()) continue;
-      ld::Vec3 dxv = pa.get<ld::dem::field::Position>(i) - it->second;
-      dxv.z() -= p.lz * std::round(dxv.z() / p.lz);  // periodic z
-      if (p.recirculate) dxv.x() -= p.lx * std::round(dxv.x() / p.lx);
-      fixed_disp = std::max(fixed_disp, dxv.cwiseAbs().maxCoeff());
-    }
+    fixed_disp = frozen.max_displacement(grains, p);
     ld::io::CsvTable prof({"station", "x_over_L", "y", "y_d_over_delta", "u_mean_over_ustar", "uu_plus", "vv_plus", "minus_uv_plus"});
     const double n = static_cast<double>(std::max<long long>(fixed_samples, 1)), us2 = u_star_ref * u_star_ref, delta = 0.5 * p.ly;
     uv_max = -1e300;
@@ -985,6 +1041,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   summary.set("spinup_wall_seconds", spin.wall);
   summary.set("spinup_reused", spin.reused);
   summary.set("pour_wall_seconds", pour_wall);
+  summary.set("t_hold", p.t_hold);
+  summary.set("hold_wall_seconds", hold_wall);
+  summary.set("hold_max_grain_displacement_m", hold_disp);
   summary.set("coupled_wall_seconds", st.wall_coupled);
   summary.set("coupled_steps", st.steps_coupled);
   summary.set("median_step_seconds", median(step_wall));
@@ -1074,7 +1133,7 @@ int main(int argc, char** argv) {
       argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
       preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
-      "  rolling friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_spinup t_end\n"
+      "  rolling friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate\n",
       [](const ld::io::CommandLine& cl) {

@@ -261,6 +261,60 @@ TEST_CASE("dune tracker: celerity, t_c, horn appearance and stabilisation of a g
   CHECK_THROWS_AS(tracker.add(DuneSample{}), lesdem::Error);  // time must increase
 }
 
+TEST_CASE("dune tracker: stability band with a measurement margin and a running window",
+          "[analysis][dune][tracker]") {
+  // L, W grow until t = 20, L_h from t = 10 to 20, then all stay; one sample per second.
+  // `noise`: L_h flips by +-1 mm (one 1 mm bed bin) each sample on the plateau; `flicker`:
+  // horns undetected in every sixth plateau sample.
+  auto series = [](DuneTrackerOptions opt, bool noise, bool flicker) {
+    DuneTracker tr(opt);
+    for (int i = 0; i <= 60; ++i) {
+      const double t = i, g = std::min(t / 20.0, 1.0);
+      DuneSample s;
+      s.t = t, s.found = true, s.xc = 1e-3 * t;
+      s.length = 1e-3 * (20 + 11 * g), s.width = 1e-3 * (25 + 10 * g);
+      s.horn_length = t < 10 ? 0.0 : 4e-3 * std::min((t - 10) / 10, 1.0);
+      if (noise && t >= 20) s.horn_length += (i % 2 == 0 ? 1e-3 : -1e-3);
+      s.horns = s.horn_length > 0.5e-3 && !(flicker && t >= 20 && i % 6 == 0);
+      tr.add(s);
+    }
+    return tr;
+  };
+  DuneTrackerOptions strict;
+  // A 10 % band on a 4 mm horn is 0.4 mm: a one-bin flip never fits it.
+  CHECK_FALSE(series(strict, true, false).timescales().stable);
+  // With the bin as margin: final L_h = 4 + 1/13 mm (7 of the 13 final samples are +1), so
+  // the band is 0.41 + 1 mm and the ramp enters it at L_h = 2.8 mm, t = 17; L (t >= 13) and
+  // W (t >= 11) are in theirs before.
+  DuneTrackerOptions margin;
+  margin.stable_margin = 1e-3;
+  const auto tm = series(margin, true, false).timescales();
+  REQUIRE(tm.stable);
+  CHECK(tm.t_stable == Approx(17.0));
+  CHECK(tm.horn_length_eq == Approx(4e-3).margin(0.25e-3));
+  CHECK(tm.celerity == Approx(1e-3).epsilon(1e-9));
+  // Horns missing in one frame of six: the final window then "has no horns" and the horn
+  // length is not tested at all, so the shape is called stable from t = 15 (L within 3.1 mm
+  // of 31 mm from t = 14.4), before its horns have grown.
+  const auto tf = series(strict, false, true).timescales();
+  REQUIRE(tf.stable);
+  CHECK(tf.t_stable == Approx(15.0));
+  // A 5-sample window restores the horns (detected in >= 3 of 5) and tests their trailing
+  // mean: it first reaches 3.6 mm (10 % of 4) at t = 22, (3.2 + 3.6 + 4 + 4 + 4) / 5 mm.
+  DuneTrackerOptions window;
+  window.stable_window = 5;
+  const auto tw = series(window, false, true).timescales();
+  REQUIRE(tw.stable);
+  CHECK(tw.t_stable == Approx(22.0));
+  // Bad options are refused with the parameter named.
+  DuneTrackerOptions bad;
+  bad.stable_window = 0;
+  CHECK_THROWS_WITH(DuneTracker(bad), Catch::Contains("stable_window"));
+  bad = {};
+  bad.stable_margin = -1e-3;
+  CHECK_THROWS_WITH(DuneTracker(bad), Catch::Contains("stable_margin"));
+}
+
 TEST_CASE("plane flux counter counts crossings exactly, with removal at the outlet",
           "[analysis][flux]") {
   // Grains move at constant velocity (both directions); frames every 0.05 s; ids are

@@ -129,3 +129,17 @@ execute_process(COMMAND ${EXE} --preset smoke --threads 1 --quiet --resume ${OUT
 if(rc EQUAL 0 OR NOT err MATCHES "recirculate")
   message(FATAL_ERROR "resuming a recirculating run with recirculate=0 was not refused (rc ${rc}): ${err}")
 endif()
+# t_hold: the pile is held in place while the imposed field adjusts to it (moves < 2 % of a
+# diameter), then released; the run reports the hold.
+file(REMOVE_RECURSE ${OUT}_hold)
+run_smoke("hold before release" --out ${OUT}_hold --set t_hold=0.01 --set t_end=0.01 --set fixed_bed=0
+          --set spinup_from=${OUT}/spinup.bin)
+file(READ ${OUT}_hold/summary.json hs)
+string(REGEX MATCH "\"hold_max_grain_displacement_m\": ([0-9.e+-]+)" _ "${hs}")
+if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 1e-5)
+  message(FATAL_ERROR "the held pile moved by ${CMAKE_MATCH_1} m (expected < 1e-5 m)")
+endif()
+string(REGEX MATCH "\"t_hold\": ([0-9.e+-]+)" _ "${hs}")
+if(NOT CMAKE_MATCH_1 EQUAL 0.01)
+  message(FATAL_ERROR "summary t_hold = ${CMAKE_MATCH_1}, expected 0.01")
+endif()

@@ -56,6 +56,13 @@ struct DuneTrackerOptions {
   /// The shape is stable from the earliest sample after which L, W and L_h all stay within
   /// this relative band (default 0.1) of their final values (0 < tol < 1).
   double stable_tolerance = 0.1;
+  /// Absolute allowance added to that band, m (>= 0, default 0): the resolution of the
+  /// measurement (a bed-map bin), which a 10 % band on a horn a few bins long does not cover.
+  double stable_margin = 0.0;
+  /// The band is applied to trailing running means over this many samples (>= 1, default 1 =
+  /// the samples themselves), and horns count as present where they are detected in at least
+  /// half of them, so one noisy frame neither breaks nor makes a stable shape.
+  int stable_window = 1;
   /// Final values: means over the last `final_fraction` of the samples (default 0.2), and
   /// at least `final_samples` (default 3) samples.
   double final_fraction = 0.2;
@@ -88,6 +95,8 @@ class DuneTracker {
   explicit DuneTracker(DuneTrackerOptions opt = {}) : opt_(opt) {
     require_at_least("dune tracker horn_persistence", opt.horn_persistence, 1);
     require_in_range("dune tracker stable_tolerance", opt.stable_tolerance, 0.0, 1.0, {false, false});
+    require_non_negative("dune tracker stable_margin", opt.stable_margin);
+    require_at_least("dune tracker stable_window", opt.stable_window, 1);
     require_in_range("dune tracker final_fraction", opt.final_fraction, 0.0, 1.0, {false, true});
     require_at_least("dune tracker final_samples", opt.final_samples, 1);
   }
@@ -150,23 +159,25 @@ class DuneTracker {
         n, std::max(static_cast<std::size_t>(opt_.final_samples),
                     static_cast<std::size_t>(std::ceil(opt_.final_fraction * static_cast<double>(n)))));
     const std::size_t f0 = n - nf;  // first sample of the final window
+    const std::vector<DuneSample> sm = smoothed();
     double lf = 0, wf = 0, hf = 0;
     bool horns_final = true;
     for (std::size_t i = f0; i < n; ++i) {
       lf += samples_[i].length, wf += samples_[i].width, hf += samples_[i].horn_length;
-      horns_final = horns_final && samples_[i].horns;
+      horns_final = horns_final && sm[i].horns;
     }
     lf /= static_cast<double>(nf), wf /= static_cast<double>(nf), hf /= static_cast<double>(nf);
-    const double tol = opt_.stable_tolerance;
+    const double tol = opt_.stable_tolerance, margin = opt_.stable_margin;
+    auto near = [&](double v, double ref) { return std::abs(v - ref) <= tol * ref + margin; };
     auto within = [&](const DuneSample& s) {
-      bool ok = s.found && std::abs(s.length - lf) <= tol * lf && std::abs(s.width - wf) <= tol * wf;
-      if (horns_final) ok = ok && s.horns && std::abs(s.horn_length - hf) <= tol * hf;
+      bool ok = s.found && near(s.length, lf) && near(s.width, wf);
+      if (horns_final) ok = ok && s.horns && near(s.horn_length, hf);
       return ok;
     };
-    // Earliest j such that every sample from j on is within the band; the whole final
-    // window must be, else the shape is still changing.
+    // Earliest j such that every (smoothed) sample from j on is within the band; the whole
+    // final window must be, else the shape is still changing.
     std::size_t j = n;
-    while (j > 0 && within(samples_[j - 1])) --j;
+    while (j > 0 && within(sm[j - 1])) --j;
     r.stable = j <= f0;
     std::size_t eq0 = f0;
     if (r.stable) {
@@ -184,6 +195,31 @@ class DuneTracker {
     r.celerity = r.celerity_fit.slope;
     if (r.celerity > 0.0) r.t_c = r.length_eq / r.celerity;
     return r;
+  }
+
+  /// The samples with L, W and L_h replaced by trailing means over stable_window samples
+  /// (fewer at the start), horns by "detected in at least half of them" and found by "found
+  /// in all of them": what the stability band is applied to.
+  std::vector<DuneSample> smoothed() const {
+    std::vector<DuneSample> out = samples_;
+    const std::size_t w = static_cast<std::size_t>(opt_.stable_window);
+    if (w <= 1) return out;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const std::size_t i0 = i + 1 >= w ? i + 1 - w : 0;
+      double l = 0, wd = 0, h = 0;
+      std::size_t horns = 0;
+      bool found = true;
+      for (std::size_t k = i0; k <= i; ++k) {
+        l += samples_[k].length, wd += samples_[k].width, h += samples_[k].horn_length;
+        horns += samples_[k].horns ? 1 : 0;
+        found = found && samples_[k].found;
+      }
+      const double m = static_cast<double>(i + 1 - i0);
+      out[i].length = l / m, out[i].width = wd / m, out[i].horn_length = h / m;
+      out[i].horns = 2 * horns >= i + 1 - i0;
+      out[i].found = found;
+    }
+    return out;
   }
 
   /// The series as a table (SI units; horns and found as 0/1).
