@@ -443,10 +443,12 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   ld::analysis::DuneOptions dopt;
   dopt.threshold = p.threshold;
   // Stability measured to the bed map's resolution: a band of 10 % plus one bin, on trailing
-  // means over 5 frames (a horn of a few bins flickers by one bin from frame to frame).
+  // means over 5 frames (a horn of a few bins flickers by one bin from frame to frame), held
+  // for at least half a t_c.
   ld::analysis::DuneTrackerOptions topt;
   topt.stable_margin = p.bed_bin;
   topt.stable_window = 5;
+  topt.stable_min_tc = 0.5;  // a shape held for less than half its t_c is not called stable
   ld::analysis::DuneTracker tracker(topt);
   std::vector<double> planes;
   for (double f : {-0.5, 0.0, 0.5, 1.0}) planes.push_back(p.pile_x + f * p.pile_radius);

@@ -306,6 +306,20 @@ TEST_CASE("dune tracker: stability band with a measurement margin and a running 
   const auto tw = series(window, false, true).timescales();
   REQUIRE(tw.stable);
   CHECK(tw.t_stable == Approx(22.0));
+  // A stable stretch shorter than stable_min_tc of its own t_c does not count: stable from
+  // t = 17 to 60 with C = 1 mm/s and L_eq ~ 31 mm (t_c ~ 31 s) lasts ~1.4 t_c.
+  margin.stable_min_tc = 1.0;
+  const auto t1 = series(margin, true, false).timescales();
+  CHECK(t1.stable);
+  CHECK(t1.t_stable == Approx(17.0));
+  CHECK((60.0 - t1.t_stable) / t1.t_c == Approx(43.0 / 31.0).epsilon(0.01));
+  margin.stable_min_tc = 2.0;
+  const auto t2 = series(margin, true, false).timescales();
+  CHECK_FALSE(t2.stable);
+  CHECK(std::isnan(t2.t_stable));
+  // then L_eq is the final window's (t >= 48) and C is fitted over every sample
+  CHECK(t2.length_eq == Approx(31e-3).epsilon(1e-9));
+  CHECK(t2.fit_from == Approx(0.0));
   // Bad options are refused with the parameter named.
   DuneTrackerOptions bad;
   bad.stable_window = 0;
@@ -313,6 +327,9 @@ TEST_CASE("dune tracker: stability band with a measurement margin and a running 
   bad = {};
   bad.stable_margin = -1e-3;
   CHECK_THROWS_WITH(DuneTracker(bad), Catch::Contains("stable_margin"));
+  bad = {};
+  bad.stable_min_tc = -1.0;
+  CHECK_THROWS_WITH(DuneTracker(bad), Catch::Contains("stable_min_tc"));
 }
 
 TEST_CASE("plane flux counter counts crossings exactly, with removal at the outlet",

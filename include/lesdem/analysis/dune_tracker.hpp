@@ -63,6 +63,10 @@ struct DuneTrackerOptions {
   /// the samples themselves), and horns count as present where they are detected in at least
   /// half of them, so one noisy frame neither breaks nor makes a stable shape.
   int stable_window = 1;
+  /// The stable stretch must last at least this many t_c (>= 0, default 0 = any length): a
+  /// shrinking dune holds L, W and L_h for a while before it falls apart, and the paper's
+  /// stable barchans keep their shape from 2.5 t_c to the end of the run.
+  double stable_min_tc = 0.0;
   /// Final values: means over the last `final_fraction` of the samples (default 0.2), and
   /// at least `final_samples` (default 3) samples.
   double final_fraction = 0.2;
@@ -97,6 +101,7 @@ class DuneTracker {
     require_in_range("dune tracker stable_tolerance", opt.stable_tolerance, 0.0, 1.0, {false, false});
     require_non_negative("dune tracker stable_margin", opt.stable_margin);
     require_at_least("dune tracker stable_window", opt.stable_window, 1);
+    require_non_negative("dune tracker stable_min_tc", opt.stable_min_tc);
     require_in_range("dune tracker final_fraction", opt.final_fraction, 0.0, 1.0, {false, true});
     require_at_least("dune tracker final_samples", opt.final_samples, 1);
   }
@@ -178,22 +183,10 @@ class DuneTracker {
     // final window must be, else the shape is still changing.
     std::size_t j = n;
     while (j > 0 && within(sm[j - 1])) --j;
-    r.stable = j <= f0;
-    std::size_t eq0 = f0;
-    if (r.stable) {
-      r.t_stable = samples_[j].t;
-      eq0 = j;
-    }
-    double l = 0, w = 0, h = 0;
-    for (std::size_t i = eq0; i < n; ++i) l += samples_[i].length, w += samples_[i].width, h += samples_[i].horn_length;
-    const double ne = static_cast<double>(n - eq0);
-    r.length_eq = l / ne, r.width_eq = w / ne, r.horn_length_eq = h / ne;
-    // Celerity over the stable part when it has >= 3 samples, otherwise over all samples.
-    r.fit_from = (r.stable && n - j >= 3) ? samples_[j].t : samples_.front().t;
-    r.fit_to = samples_.back().t;
-    r.celerity_fit = celerity_fit(r.fit_from, r.fit_to);
-    r.celerity = r.celerity_fit.slope;
-    if (r.celerity > 0.0) r.t_c = r.length_eq / r.celerity;
+    r = derive(r, j <= f0 ? j : n, f0);
+    // Too short a stretch (in its own t_c) is not a stable shape: derived again without it.
+    if (r.stable && opt_.stable_min_tc > 0 && !(samples_.back().t - r.t_stable >= opt_.stable_min_tc * r.t_c))
+      r = derive(r, n, f0);
     return r;
   }
 
@@ -266,6 +259,26 @@ class DuneTracker {
   }
 
  private:
+  /// Equilibrium values, celerity and t_c from stable sample j (j = n: not stable, final
+  /// window from f0 and the celerity over all samples).
+  DuneTimescales derive(DuneTimescales r, std::size_t j, std::size_t f0) const {
+    const std::size_t n = samples_.size();
+    r.stable = j < n;
+    r.t_stable = r.stable ? samples_[j].t : std::numeric_limits<double>::quiet_NaN();
+    const std::size_t eq0 = r.stable ? j : f0;
+    double l = 0, w = 0, h = 0;
+    for (std::size_t i = eq0; i < n; ++i) l += samples_[i].length, w += samples_[i].width, h += samples_[i].horn_length;
+    const double ne = static_cast<double>(n - eq0);
+    r.length_eq = l / ne, r.width_eq = w / ne, r.horn_length_eq = h / ne;
+    // Celerity over the stable part when it has >= 3 samples, otherwise over all samples.
+    r.fit_from = (r.stable && n - j >= 3) ? samples_[j].t : samples_.front().t;
+    r.fit_to = samples_.back().t;
+    r.celerity_fit = celerity_fit(r.fit_from, r.fit_to);
+    r.celerity = r.celerity_fit.slope;
+    r.t_c = r.celerity > 0.0 ? r.length_eq / r.celerity : std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+
   static constexpr std::size_t fields = 18;
   DuneTrackerOptions opt_;
   std::vector<DuneSample> samples_;
