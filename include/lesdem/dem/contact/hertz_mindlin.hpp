@@ -88,7 +88,8 @@ struct HertzMindlin {
   double youngs_modulus = 5.0e6;     ///< E of the grains, Pa (> 0)
   double poisson_ratio = 0.45;       ///< nu of the grains, in (-1, 0.5]
   double restitution = 0.1;          ///< e, in (0, 1]
-  double friction = 0.6;             ///< Coulomb coefficient mu, >= 0 (grain-grain and grain-wall)
+  double friction = 0.6;             ///< Coulomb coefficient mu, >= 0 (grain-grain, and grain-wall unless wall_friction >= 0)
+  double wall_friction = -1.0;       ///< grain-wall Coulomb mu, >= 0 (glass beads on acrylic); < 0 (default) = friction
   double wall_youngs_modulus = 0.0;  ///< E of the walls, Pa; 0 = same material as the grains
   double wall_poisson_ratio = 0.45;  ///< nu of the walls (used when wall_youngs_modulus > 0)
   RestitutionModel restitution_model = RestitutionModel::exact;  ///< see RestitutionModel
@@ -114,7 +115,7 @@ struct HertzMindlin {
     const int k = cp.wall ? 1 : 0;
     const double kt = 8.0 * normal.g_eff[k] * sq;
     const double gt = gn * normal.gt_ratio[k];
-    return {fn, detail::tangential_force(h, cp, kt, gt, friction, fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, cp.wall && wall_friction >= 0.0 ? wall_friction : friction, fn)};
   }
 
   /// E* of a grain-grain (wall = false) or grain-wall pair, Pa.
