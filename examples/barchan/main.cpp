@@ -623,6 +623,12 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   ld::io::CsvTable series({"t", "t_over_tc_est", "grains", "dt", "substeps", "u_bulk", "u_tau", "wall_s"});
   std::vector<double> step_wall;
 
+  // t_c for the progress line, from the frames so far (updated once per frame, not per step).
+  auto estimate_tc = [&] {
+    const double tc = tracker.timescales().t_c;
+    return std::isfinite(tc) && tc > 0 ? tc : p.expected_tc;
+  };
+  double tc_est = estimate_tc();
   const double t_end = p.t_end;
   ld::ProgressReporter progress(std::cerr, sim.time() - st.t0, t_end, p.preset + " coupled", progress_options(cl));
   const double session_wall0 = ld::wall_seconds();
@@ -695,10 +701,6 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
         const auto id = pa.get<ld::dem::field::GlobalId>(static_cast<std::size_t>(e.index));
         if (3 * id + 2 < fp.size()) plane_fx[e.plane].push_back(fp[3 * id]), plane_fz[e.plane].push_back(fp[3 * id + 2]);
       }
-    const double tc_est = [&] {
-      const double tc = tracker.timescales().t_c;
-      return std::isfinite(tc) && tc > 0 ? tc : p.expected_tc;
-    }();
     if (t + 1e-12 >= st.next_frame) {
       build_bed(map, grains);
       const auto geom = ld::analysis::measure_dune(map, dopt);
@@ -708,6 +710,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       series.add_row({t, t / tc_est, static_cast<double>(n), dt, static_cast<double>(sim.substeps()), sim.fluid().bulk_velocity(),
                       std::sqrt(std::abs(sim.fluid().wall_shear_stress())), ld::wall_seconds() - wall_start});
       st.next_frame += p.frame_dt;
+      tc_est = estimate_tc();
     }
     if (t + 1e-12 >= st.next_vtk) {
       const std::string gname = "grains_" + std::to_string(st.vtk_count) + ".vtp";
