@@ -221,15 +221,16 @@ TEST_CASE("Coulomb sliding of a block on an incline below and above the friction
   }
 }
 
-TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from the grain-grain one", "[dem][contact][friction]") {
+TEMPLATE_TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from the grain-grain one", "[dem][contact][friction]",
+                   dem::contact::HertzMindlin, dem::contact::LinearSpringDashpot) {
   // One grain on an incline touches only the wall: its sliding follows wall_friction, not
   // friction (a glass bead on an acrylic floor, say).
-  using Block = dem::System<dem::contact::HertzMindlin, dem::rolling::None, dem::rotation::None>;
+  using Block = dem::System<TestType, dem::rolling::None, dem::rotation::None>;
   const double g = 9.81;
   struct Case { double angle_deg, grain_mu, wall_mu; };
   for (const Case c : {Case{20.0, 0.9, 0.2}, Case{35.0, 0.1, 0.9}}) {
     const double th = c.angle_deg * std::numbers::pi / 180.0;
-    dem::contact::HertzMindlin law;
+    TestType law;
     law.friction = c.grain_mu;
     law.wall_friction = c.wall_mu;
     law.restitution = 0.3;
@@ -240,12 +241,12 @@ TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from the grain-
     s.add_grain(Vec3(0, kRadius * 0.999, 0), kRadius, kDensity);
     const double dt = 2e-6;
     for (int k = 0; k < 20000; ++k) s.step(dt);
-    const double v0 = s.particles().get<Velocity>(0).x();
+    const double v0 = s.particles().template get<Velocity>(0).x();
     for (int k = 0; k < 10000; ++k) s.step(dt);
-    const double a = (s.particles().get<Velocity>(0).x() - v0) / (10000 * dt);
+    const double a = (s.particles().template get<Velocity>(0).x() - v0) / (10000 * dt);
     const double expected = std::max(0.0, g * (std::sin(th) - c.wall_mu * std::cos(th)));
     INFO("angle " << c.angle_deg << " a = " << a << " expected " << expected);
-    if (expected == 0.0) CHECK(std::abs(s.particles().get<Velocity>(0).x()) < 1e-4);
+    if (expected == 0.0) CHECK(std::abs(s.particles().template get<Velocity>(0).x()) < 1e-4);
     else CHECK(a == Approx(expected).epsilon(0.01));
   }
 }

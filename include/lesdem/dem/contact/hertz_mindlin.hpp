@@ -115,7 +115,7 @@ struct HertzMindlin {
     const int k = cp.wall ? 1 : 0;
     const double kt = 8.0 * normal.g_eff[k] * sq;
     const double gt = gn * normal.gt_ratio[k];
-    return {fn, detail::tangential_force(h, cp, kt, gt, cp.wall && wall_friction >= 0.0 ? wall_friction : friction, fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, detail::coulomb_coefficient(cp, friction, wall_friction), fn)};
   }
 
   /// E* of a grain-grain (wall = false) or grain-wall pair, Pa.

@@ -23,7 +23,8 @@ struct LinearSpringDashpot {
   double normal_stiffness = 1.0e3;            ///< k_n, N/m (> 0)
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n, >= 0 (2/7: equal normal/tangential periods)
   double restitution = 0.5;                   ///< e, in (0, 1]
-  double friction = 0.5;                      ///< Coulomb mu, >= 0
+  double friction = 0.5;                      ///< Coulomb mu, >= 0 (grain-grain, and grain-wall unless wall_friction >= 0)
+  double wall_friction = -1.0;                ///< grain-wall Coulomb mu, >= 0; < 0 (default) = friction
   RestitutionModel restitution_model = RestitutionModel::exact;  ///< exact: force clamped >= 0, damping calibrated
 
   double damping = 0.0;      ///< gamma_n / sqrt(m* k_n), derived
@@ -56,7 +57,7 @@ struct LinearSpringDashpot {
     if (!attraction && fn < 0.0) fn = 0.0;
     const double kt = tangential_stiffness_ratio * kn;
     const double gt = tangential_damping * std::sqrt(cp.m_eff * kt);
-    return {fn, detail::tangential_force(h, cp, kt, gt, friction, fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, detail::coulomb_coefficient(cp, friction, wall_friction), fn)};
   }
 
   /// Undamped contact duration t_c = pi sqrt(m*/k_n) of two equal grains (m* = m/2), or the
