@@ -192,40 +192,51 @@ TEST_CASE("LIGGGHTS restitution mapping: attraction allowed, realised e as the O
   }
 }
 
+// One non-rotating grain on a floor tilted by `angle_deg` (gravity in the incline's frame):
+// after 0.04 s to settle the normal oscillation, its mean acceleration down the slope over
+// 0.02 s and its final speed. Only the wall contact acts, so the Coulomb limit is the law's
+// grain-wall one.
+struct InclineRun { double a = 0, v = 0; };
+template <class Law>
+InclineRun slide_on_incline(Law law, double angle_deg, double g) {
+  using Block = dem::System<Law, dem::rolling::None, dem::rotation::None>;
+  const double th = angle_deg * std::numbers::pi / 180.0;
+  law.restitution = 0.3;
+  dem::SystemConfig cfg;
+  cfg.walls.push_back(dem::PlaneWall::floor(0.0));
+  cfg.gravity = Vec3(g * std::sin(th), -g * std::cos(th), 0.0);
+  Block s(law, cfg);
+  s.add_grain(Vec3(0, kRadius * 0.999, 0), kRadius, kDensity);
+  const double dt = 2e-6;
+  for (int k = 0; k < 20000; ++k) s.step(dt);
+  const double v0 = s.particles().template get<Velocity>(0).x();
+  for (int k = 0; k < 10000; ++k) s.step(dt);
+  const double v = s.particles().template get<Velocity>(0).x();
+  return {(v - v0) / (10000 * dt), v};
+}
+
 TEST_CASE("Coulomb sliding of a block on an incline below and above the friction angle", "[dem][contact][friction]") {
-  using Block = dem::System<dem::contact::HertzMindlin, dem::rolling::None, dem::rotation::None>;
   const double mu = 0.5, g = 9.81;
   for (double angle_deg : {20.0, 35.0}) {  // friction angle atan(0.5) = 26.6 deg
     const double th = angle_deg * std::numbers::pi / 180.0;
     dem::contact::HertzMindlin law;
     law.friction = mu;
-    law.restitution = 0.3;
-    dem::SystemConfig cfg;
-    cfg.walls.push_back(dem::PlaneWall::floor(0.0));
-    cfg.gravity = Vec3(g * std::sin(th), -g * std::cos(th), 0.0);  // frame of the incline
-    Block s(law, cfg);
-    s.add_grain(Vec3(0, kRadius * 0.999, 0), kRadius, kDensity);
-    const double dt = 2e-6;
-    for (int k = 0; k < 20000; ++k) s.step(dt);  // settle normal oscillation, 0.04 s
-    const double v0 = s.particles().get<Velocity>(0).x();
-    for (int k = 0; k < 10000; ++k) s.step(dt);
-    const double a = (s.particles().get<Velocity>(0).x() - v0) / (10000 * dt);
+    const InclineRun r = slide_on_incline(law, angle_deg, g);
     const double expected = std::max(0.0, g * (std::sin(th) - mu * std::cos(th)));
-    INFO("angle " << angle_deg << " a = " << a << " expected " << expected);
+    INFO("angle " << angle_deg << " a = " << r.a << " expected " << expected);
     if (expected == 0.0) {
-      CHECK(std::abs(a) < 1e-3 * g);
-      CHECK(std::abs(s.particles().get<Velocity>(0).x()) < 1e-4);
+      CHECK(std::abs(r.a) < 1e-3 * g);
+      CHECK(std::abs(r.v) < 1e-4);
     } else {
-      CHECK(a == Approx(expected).epsilon(0.01));
+      CHECK(r.a == Approx(expected).epsilon(0.01));
     }
   }
 }
 
 TEMPLATE_TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from the grain-grain one", "[dem][contact][friction]",
                    dem::contact::HertzMindlin, dem::contact::LinearSpringDashpot) {
-  // One grain on an incline touches only the wall: its sliding follows wall_friction, not
-  // friction (a glass bead on an acrylic floor, say).
-  using Block = dem::System<TestType, dem::rolling::None, dem::rotation::None>;
+  // The grain touches only the wall: its sliding follows wall_friction, not friction (a
+  // glass bead on an acrylic floor, say).
   const double g = 9.81;
   struct Case { double angle_deg, grain_mu, wall_mu; };
   for (const Case c : {Case{20.0, 0.9, 0.2}, Case{35.0, 0.1, 0.9}}) {
@@ -233,22 +244,16 @@ TEMPLATE_TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from t
     TestType law;
     law.friction = c.grain_mu;
     law.wall_friction = c.wall_mu;
-    law.restitution = 0.3;
-    dem::SystemConfig cfg;
-    cfg.walls.push_back(dem::PlaneWall::floor(0.0));
-    cfg.gravity = Vec3(g * std::sin(th), -g * std::cos(th), 0.0);
-    Block s(law, cfg);
-    s.add_grain(Vec3(0, kRadius * 0.999, 0), kRadius, kDensity);
-    const double dt = 2e-6;
-    for (int k = 0; k < 20000; ++k) s.step(dt);
-    const double v0 = s.particles().template get<Velocity>(0).x();
-    for (int k = 0; k < 10000; ++k) s.step(dt);
-    const double a = (s.particles().template get<Velocity>(0).x() - v0) / (10000 * dt);
+    const InclineRun r = slide_on_incline(law, c.angle_deg, g);
     const double expected = std::max(0.0, g * (std::sin(th) - c.wall_mu * std::cos(th)));
-    INFO("angle " << c.angle_deg << " a = " << a << " expected " << expected);
-    if (expected == 0.0) CHECK(std::abs(s.particles().template get<Velocity>(0).x()) < 1e-4);
-    else CHECK(a == Approx(expected).epsilon(0.01));
+    INFO("angle " << c.angle_deg << " a = " << r.a << " expected " << expected);
+    if (expected == 0.0) CHECK(std::abs(r.v) < 1e-4);
+    else CHECK(r.a == Approx(expected).epsilon(0.01));
   }
+  // "< 0 = friction" is the only sentinel: a NaN is refused, naming the parameter.
+  TestType bad;
+  bad.wall_friction = std::nan("");
+  CHECK_THROWS_WITH(bad.validated(), Catch::Contains("wall_friction"));
 }
 
 TEST_CASE("A sliding sphere starts rolling without slip at 5/7 of its speed", "[dem][contact][friction]") {

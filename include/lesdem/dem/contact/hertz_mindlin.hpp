@@ -100,6 +100,7 @@ struct HertzMindlin {
   HertzMindlin validated() const {
     detail::validate_hertz_material(youngs_modulus, poisson_ratio, wall_youngs_modulus, wall_poisson_ratio, restitution);
     require_non_negative("dem.contact.friction", friction);
+    if (!(wall_friction < 0.0)) require_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
     HertzMindlin c = *this;
     const bool same = wall_youngs_modulus == 0.0;
     c.normal.setup(youngs_modulus, poisson_ratio, same ? youngs_modulus : wall_youngs_modulus,

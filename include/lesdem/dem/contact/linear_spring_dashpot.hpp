@@ -37,6 +37,7 @@ struct LinearSpringDashpot {
     require_non_negative("dem.contact.tangential_stiffness_ratio", tangential_stiffness_ratio);
     require_in_range("dem.contact.restitution", restitution, 0.0, 1.0, {false, true});
     require_non_negative("dem.contact.friction", friction);
+    if (!(wall_friction < 0.0)) require_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
     LinearSpringDashpot c = *this;
     c.tangential_damping = -2.0 * lesdem::dem::detail::restitution_beta(restitution);
     if (restitution_model == RestitutionModel::liggghts) {
