@@ -3,6 +3,8 @@
 // SGS models, forcing, time scheme, statistics).
 #pragma once
 #include "lesdem/fluid/channel_flow.hpp"
+#include "lesdem/fluid/equations/incompressible.hpp"
+#include "lesdem/fluid/equations/volume_averaged.hpp"
 #include "lesdem/fluid/field.hpp"
 #include "lesdem/fluid/forcing/constant_flow_rate.hpp"
 #include "lesdem/fluid/forcing/constant_pressure_gradient.hpp"

@@ -29,8 +29,13 @@
 
 namespace lesdem::coupling {
 
-/// Per-face momentum source handed to the fluid's step: u += dt_sub * a on every face,
-/// so the fluid receives a * rho_f * V_face * dt over a whole step.
+/// The fluid solves the volume-averaged equations (fluid::equations::VolumeAveraged).
+template <class Fluid>
+concept volume_averaged_fluid = requires { requires Fluid::volume_averaged; };
+
+/// Per-face momentum source handed to the fluid's step: u += dt_sub * a on every face
+/// (volume-averaged fluid: dt_sub * a / eps_face), so the fluid receives a * rho_f *
+/// V_face * dt over a whole step.
 struct FaceSource {
   /// Accelerations on the u-, v- and w-faces, m/s^2.
   ///@{
@@ -39,6 +44,10 @@ struct FaceSource {
   /// Adds dt_sub * a to the fluid's u, v, w (ghosts included).
   template <class Fluid>
   void apply(Fluid& f, double dt_sub) const {
+    if constexpr (volume_averaged_fluid<Fluid>) {
+      f.add_face_source(ax, ay, az, dt_sub);
+      return;
+    }
     auto add = [dt_sub](fluid::Field& u, const fluid::Field& a) {
       double* U = u.data();
       const double* A = a.data();
@@ -62,7 +71,8 @@ class Coupler {
   static constexpr bool two_way = Policy::two_way && Forces::any_returns;
   static constexpr bool has_drag = Forces::has_drag;
   static constexpr bool has_added_mass = Forces::template needs<field::MaterialDerivative>;
-  static constexpr bool need_eps = two_way || Forces::template needs<field::VoidFraction>;
+  static constexpr bool need_eps =
+      two_way || Forces::template needs<field::VoidFraction> || volume_averaged_fluid<Fluid>;
 
  public:
   /// Validates the policy (lesdem::Error on a bad parameter) and sizes the fields for the
@@ -94,6 +104,7 @@ class Coupler {
     const double top = parallel_max("lesdem::coupling::top", 0, static_cast<std::ptrdiff_t>(n), 0.0,
                                     [&](std::ptrdiff_t i) { return x[3 * i + 1] + r[i]; });
     sampler_.update(fluid, last_dt_, grid_.locate_y(top) + 3);
+    eps_interval_ = last_dt_;
     last_dt_ = dt;
     // A grain must fit the channel: larger than the domain, its void fraction wraps onto itself.
     const double dmax = 2.0 * parallel_max("lesdem::coupling::dmax", 0, static_cast<std::ptrdiff_t>(n), 0.0,
@@ -234,6 +245,8 @@ class Coupler {
 
   const FaceSource& source() const { return source_; }  ///< momentum source for the fluid (two-way)
   const VoidFractionField& void_fraction() const { return eps_; }  ///< eps of the current interval
+  /// Time from the previous interval's eps to this one's, s (0 in the first interval).
+  double void_fraction_interval() const { return eps_interval_; }
   /// Momentum (N s) the grains received from disturbance forces in the last interval.
   Vec3 returned_momentum() const {
     Vec3 s = Vec3::Zero();
@@ -293,7 +306,7 @@ class Coupler {
   std::vector<GrainState> g_, departed_;
   std::vector<double> row_momentum_, cell_momentum_;
   FaceSource source_;
-  double interval_ = 0, half_ = 0, last_dt_ = 0;
+  double interval_ = 0, half_ = 0, last_dt_ = 0, eps_interval_ = 0;
 };
 
 }  // namespace lesdem::coupling

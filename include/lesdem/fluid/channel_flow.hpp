@@ -18,6 +18,10 @@
 #include "lesdem/core/parallel.hpp"
 #include "lesdem/core/timer.hpp"
 #include "lesdem/fluid/detail/loops.hpp"
+#include "lesdem/fluid/detail/volume_averaging.hpp"
+#include "lesdem/fluid/equations/equations.hpp"
+#include "lesdem/fluid/equations/incompressible.hpp"
+#include "lesdem/fluid/equations/volume_averaged.hpp"
 #include "lesdem/fluid/field.hpp"
 #include "lesdem/fluid/forcing/constant_flow_rate.hpp"
 #include "lesdem/fluid/forcing/constant_pressure_gradient.hpp"
@@ -61,8 +65,11 @@ struct NoField {};
 /// \tparam Forcing a FlowForcing (forcing::ConstantFlowRate, forcing::ConstantPressureGradient)
 /// \tparam TimeScheme time::LowStorageRK3<time::ExplicitDiffusion>
 /// \tparam Fft the pressure solver's FftBackend (Fftw when linked, EigenFft otherwise)
+/// \tparam Equations equations::Incompressible (div u = 0, the default) or
+///         equations::VolumeAveraged (eps in continuity and momentum, eps from the coupler)
 template <class Grid, class Sgs = sgs::None, class Forcing = forcing::ConstantFlowRate,
-          class TimeScheme = time::LowStorageRK3<time::ExplicitDiffusion>, class Fft = poisson::DefaultFft>
+          class TimeScheme = time::LowStorageRK3<time::ExplicitDiffusion>, class Fft = poisson::DefaultFft,
+          class Equations = equations::Incompressible>
 class ChannelFlow {
   static_assert(sgs::SubgridModel<Sgs>,
                 "lesdem::fluid::ChannelFlow<Grid, Sgs, ...>: Sgs must model SubgridModel (see fluid/sgs/subgrid_model.hpp)");
@@ -70,20 +77,29 @@ class ChannelFlow {
                 "lesdem::fluid::ChannelFlow<Grid, Sgs, Forcing, ...>: Forcing must model FlowForcing (see fluid/forcing/flow_forcing.hpp)");
   static_assert(time::TimeScheme<TimeScheme>,
                 "lesdem::fluid::ChannelFlow<..., TimeScheme>: TimeScheme must model TimeScheme (see fluid/time/low_storage_rk3.hpp)");
+  static_assert(equations::Equations<Equations>,
+                "lesdem::fluid::ChannelFlow<..., Equations>: Equations must model Equations (equations::Incompressible, "
+                "equations::VolumeAveraged; see fluid/equations/equations.hpp)");
 
  public:
   using grid_type = Grid;                ///< the ChannelGrid
   using sgs_type = Sgs;                  ///< the subgrid model
   using forcing_type = Forcing;          ///< the mean flow forcing
   using time_scheme_type = TimeScheme;   ///< the time scheme
+  using equations_type = Equations;      ///< the fluid equations
+  /// eps enters continuity and momentum (set_void_fraction each coupling interval).
+  static constexpr bool volume_averaged = Equations::volume_averaged;
   static constexpr bool has_nu_t = Sgs::has_viscosity;  ///< an eddy-viscosity field is stored
   /// Wall-normal diffusion is implicit (CrankNicolsonWallNormal).
   static constexpr bool implicit_y = TimeScheme::diffusion_type::implicit_wall_normal;
   /// Field when has_nu_t, else an empty placeholder.
   using nu_t_storage = std::conditional_t<has_nu_t, Field, detail::NoField>;
+  /// The void-fraction state when volume_averaged, else an empty placeholder.
+  using averaging_storage = std::conditional_t<volume_averaged, detail::VolumeAveraging, detail::NoField>;
 
-  /// Validates every parameter (lesdem::Error on bad input). The flow starts at rest.
-  ChannelFlow(Grid grid, FluidProperties props, Sgs sgs = {}, Forcing forcing = {})
+  /// Validates every parameter (lesdem::Error on bad input). The flow starts at rest
+  /// (volume-averaged: with eps = 1 everywhere until set_void_fraction).
+  ChannelFlow(Grid grid, FluidProperties props, Sgs sgs = {}, Forcing forcing = {}, Equations eq = {})
       : grid_(std::move(grid)), props_(props), sgs_(sgs), forcing_(forcing), m_(grid_),
         poisson_(grid_),
         u_(m_.nx, m_.ny, m_.nz, Staggering::face_x), v_(m_.nx, m_.ny, m_.nz, Staggering::face_y),
@@ -92,7 +108,9 @@ class ChannelFlow {
     props_.validate();
     sgs_.validate();
     forcing_.validate();
+    eq.validate();
     if constexpr (has_nu_t) nut_ = Field(m_.nx, m_.ny, m_.nz, Staggering::centre);
+    if constexpr (volume_averaged) va_ = detail::VolumeAveraging(m_, eq);
     if constexpr (!Forcing::holds_flow_rate) f_drive_ = forcing_.acceleration;
     else if (forcing_.bulk_velocity != 0.0) target_ub_ = forcing_.bulk_velocity, target_set_ = true;
   }
@@ -142,13 +160,36 @@ class ChannelFlow {
   double max_divergence() const {
     Field d(m_.nx, m_.ny, m_.nz, Staggering::centre);
     ops::divergence(m_, u_, v_, w_, d);
-    return detail::reduce("lesdem::fluid::maxdiv", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
-      double a = 0.0;
-      for (int k = 0; k < m_.nz; ++k)
-        for (int i = 0; i < m_.nx; ++i) a = std::max(a, std::abs(d(i, static_cast<int>(jj), k)));
-      return a;
-    }, max2);
+    return max_abs(d);
   }
+  /// max |div(eps u) + d eps / dt| over the cells, 1/s: the continuity residual of the
+  /// equations solved (= max_divergence() for Incompressible).
+  double max_mass_residual() const {
+    if constexpr (!volume_averaged) {
+      return max_divergence();
+    } else {
+      Field d(m_.nx, m_.ny, m_.nz, Staggering::centre);
+      va_.mass_residual(m_, u_, v_, w_, d);
+      return max_abs(d);
+    }
+  }
+
+  /// Volume-averaged only: the fluid volume fraction of every cell for the coming step,
+  /// cells numbered c = i + nx (j + ny k), each in (0, 1]; `dt` (s) is the time since the
+  /// previous call (0: none), which gives d eps / dt for continuity.
+  void set_void_fraction(std::span<const double> cells, double dt) requires volume_averaged { va_.set(m_, cells, dt); }
+  /// Volume-averaged only: eps at cell centres (ghosts valid).
+  const Field& void_fraction() const requires volume_averaged { return va_.eps(); }
+  /// Volume-averaged only: eps on the faces of staggering s (mean of the two cells; 0 on walls).
+  const Field& face_void_fraction(Staggering s) const requires volume_averaged { return va_.face_eps(s); }
+  /// Volume-averaged only: conjugate-gradient iterations of the last projection.
+  int pressure_iterations() const requires volume_averaged { return va_.last_iterations(); }
+  /// Volume-averaged only: u += dt a / eps_f on interior faces (a momentum source per unit
+  /// volume and density: the fluid of a face holds eps_f of it).
+  void add_face_source(const Field& ax, const Field& ay, const Field& az, double dt) requires volume_averaged {
+    va_.add_source(m_, u_, v_, w_, ax, ay, az, dt);
+  }
+
   /// max over faces of |u|, |v|, |w|, m/s.
   double max_velocity() const {
     return detail::reduce("lesdem::fluid::maxvel", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
@@ -226,6 +267,7 @@ class ChannelFlow {
           ops::momentum_rhs<true>(m_, u_, v_, w_, props_.viscosity, &nut_, hu_, hv_, hw_, terms);
         else
           ops::momentum_rhs<false>(m_, u_, v_, w_, props_.viscosity, nullptr, hu_, hv_, hw_, terms);
+        if constexpr (volume_averaged) va_.correct_advection(m_, u_, v_, w_, hu_, hv_, hw_);
       }
       {
         auto sc = timers_.scope(t_update_);
@@ -251,12 +293,28 @@ class ChannelFlow {
         }
       }
       source.apply(*this, a * dt);
+      if constexpr (volume_averaged && Forcing::holds_flow_rate) {
+        // before the projection: a uniform shift would break div(eps u) where eps varies,
+        // and the projection leaves the bulk velocity unchanged (periodic x)
+        const double du = target_ub_ - bulk_velocity();
+        add_uniform_u(du);
+        shift_total += du;
+      }
       {
         auto sc = timers_.scope(t_pressure_);
         update_ghosts(u_);
         update_ghosts(v_);
         update_ghosts(w_);
-        if constexpr (!implicit_y) {
+        if constexpr (volume_averaged) {
+          if constexpr (!implicit_y) {
+            va_.project(m_, poisson_, u_, v_, w_, p_, a * dt);
+          } else {
+            va_.project(m_, poisson_, u_, v_, w_, phi_, a * dt);
+            double* P = p_.data();
+            const double* F = phi_.data();
+            for (std::size_t q = 0; q < p_.size(); ++q) P[q] += F[q];
+          }
+        } else if constexpr (!implicit_y) {
           ops::divergence(m_, u_, v_, w_, p_, 1.0 / (a * dt));
           poisson_.solve(p_);
           update_ghosts(p_);
@@ -271,7 +329,7 @@ class ChannelFlow {
           for (std::size_t q = 0; q < p_.size(); ++q) P[q] += F[q];
         }
       }
-      if constexpr (Forcing::holds_flow_rate) {
+      if constexpr (!volume_averaged && Forcing::holds_flow_rate) {
         const double du = target_ub_ - bulk_velocity();
         add_uniform_u(du);
         shift_total += du;
@@ -439,6 +497,7 @@ class ChannelFlow {
     wr.put("fluid/p", p_.span());
     wr.put("fluid/stats/sums", stats_.sums());
     wr.put("fluid/stats/samples", std::int64_t{stats_.samples()});
+    if constexpr (volume_averaged) va_.save(wr);
     wr.write(path);
   }
 
@@ -472,6 +531,12 @@ class ChannelFlow {
     f_drive_ = rd.get_double("fluid/f_drive");
     target_ub_ = rd.get_double("fluid/target_ub");
     target_set_ = rd.get_int64("fluid/target_set") != 0;
+    if constexpr (volume_averaged) {
+      // a single-phase state (e.g. a spin-up written by the incompressible solver) starts at eps = 1
+      detail::VolumeAveraging va(m_, va_.options());
+      if (rd.contains("fluid/va/eps")) va.load(m_, rd);
+      va_ = std::move(va);
+    }
     u_ = std::move(u), v_ = std::move(v), w_ = std::move(w), p_ = std::move(p);
     stats_ = std::move(st);
     refresh();
@@ -514,6 +579,14 @@ class ChannelFlow {
   }
 
  private:
+  double max_abs(const Field& d) const {
+    return detail::reduce("lesdem::fluid::maxabs", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
+      double a = 0.0;
+      for (int k = 0; k < m_.nz; ++k)
+        for (int i = 0; i < m_.nx; ++i) a = std::max(a, std::abs(d(i, static_cast<int>(jj), k)));
+      return a;
+    }, max2);
+  }
   double kinetic_energy_of(const Field& a, const Field& b, const Field& c) const {
     const double dv = m_.dx * m_.dz;
     return 0.5 * dv * detail::reduce("lesdem::fluid::ke", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
@@ -602,6 +675,7 @@ class ChannelFlow {
   Field u_, v_, w_, p_;
   Field hu_, hv_, hw_, ou_, ov_, ow_;
   [[no_unique_address]] nu_t_storage nut_{};
+  [[no_unique_address]] averaging_storage va_{};
   Statistics stats_;
   std::vector<double> scratch_;
   Field phi_{m_.nx, m_.ny, m_.nz, Staggering::centre};  // pressure increment (Crank-Nicolson)

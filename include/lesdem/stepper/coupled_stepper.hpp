@@ -64,9 +64,10 @@ struct rebind_contact<S<C0, R, Rot>, C> {
 };
 template <class Fluid, class Sgs>
 struct rebind_sgs;
-template <template <class, class, class, class, class> class F, class G, class S0, class Fo, class T, class Fft, class S>
-struct rebind_sgs<F<G, S0, Fo, T, Fft>, S> {
-  using type = F<G, S, Fo, T, Fft>;
+template <template <class, class, class, class, class, class> class F, class G, class S0, class Fo, class T, class Fft,
+          class Eq, class S>
+struct rebind_sgs<F<G, S0, Fo, T, Fft, Eq>, S> {
+  using type = F<G, S, Fo, T, Fft, Eq>;
 };
 }  // namespace detail
 
@@ -170,6 +171,9 @@ class CoupledStepper {
         {
           auto s = timers_.scope("coupling");
           engine_.begin(fluid_, grains_, dt, cfg_.dem_dt);
+          // volume-averaged fluid: it displaces the grains' volume during this step
+          if constexpr (coupling::volume_averaged_fluid<Fluid>)
+            fluid_.set_void_fraction(engine_.void_fraction().eps, engine_.void_fraction_interval());
         }
         {
           auto s = timers_.scope("dem");

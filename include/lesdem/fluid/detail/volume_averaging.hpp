@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: MIT
+// What ChannelFlow<..., equations::VolumeAveraged> adds to the incompressible solver: the
+// void fraction at centres and faces, its rate of change, the advection correction
+// (skew-symmetric form -> (u . grad) u), the source divided by eps, and the projection
+// onto div(eps u) = -d eps / dt by preconditioned conjugate gradients (equations/
+// volume_averaged.hpp has the equations and what is left out).
+// IWYU pragma: private, include <lesdem/fluid.hpp>
+#pragma once
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "lesdem/core/error.hpp"
+#include "lesdem/fluid/detail/loops.hpp"
+#include "lesdem/fluid/equations/volume_averaged.hpp"
+#include "lesdem/fluid/field.hpp"
+#include "lesdem/fluid/halo.hpp"
+#include "lesdem/fluid/metrics.hpp"
+#include "lesdem/fluid/operators.hpp"
+
+namespace lesdem::fluid::detail {
+
+/// The volume-averaged part of a ChannelFlow's state and its kernels.
+class VolumeAveraging {
+ public:
+  VolumeAveraging() = default;
+  VolumeAveraging(const Metrics& m, equations::VolumeAveraged opt)
+      : opt_(opt), eps_(m.nx, m.ny, m.nz, Staggering::centre), ex_(m.nx, m.ny, m.nz, Staggering::face_x),
+        ey_(m.nx, m.ny, m.nz, Staggering::face_y), ez_(m.nx, m.ny, m.nz, Staggering::face_z),
+        deps_(m.nx, m.ny, m.nz, Staggering::centre), div_(deps_), b_(deps_), r_(deps_), z_(deps_), d_(deps_),
+        q_(deps_) {
+    opt_.validate();
+    eps_.fill(1.0);
+    faces(m);
+  }
+
+  const equations::VolumeAveraged& options() const { return opt_; }
+  const Field& eps() const { return eps_; }  ///< eps at cell centres, ghosts valid
+  /// eps on the faces of one staggering (the arithmetic mean of the two cells; 0 on walls).
+  const Field& face_eps(Staggering s) const {
+    return s == Staggering::face_x ? ex_ : s == Staggering::face_y ? ey_ : s == Staggering::face_z ? ez_ : eps_;
+  }
+  const Field& deps_dt() const { return deps_; }  ///< d eps / dt at centres, 1/s
+  bool has_eps() const { return has_eps_; }      ///< set() was called at least once
+  int last_iterations() const { return iterations_; }  ///< CG iterations of the last projection
+
+  /// New eps per cell (c = i + nx (j + ny k), each in (0, 1]); dt (s) since the previous
+  /// eps, or 0 when there is none: d eps / dt = (eps - eps_previous) / dt, else 0.
+  void set(const Metrics& m, std::span<const double> cells, double dt) {
+    const std::size_t n = static_cast<std::size_t>(m.nx) * m.ny * m.nz;
+    if (cells.size() != n)
+      throw Error("volume-averaged fluid: void-fraction cells", std::to_string(cells.size()), std::to_string(n) + " (nx ny nz)");
+    if (!(dt >= 0.0) || !std::isfinite(dt))
+      throw Error("volume-averaged fluid: interval since the previous void fraction", lesdem::detail::to_text(dt), ">= 0, finite (s)");
+    for (std::size_t c = 0; c < n; ++c)
+      if (!(cells[c] > 0.0 && cells[c] <= 1.0))
+        throw Error("volume-averaged fluid: void fraction of cell " + std::to_string(c), lesdem::detail::to_text(cells[c]), "(0, 1]");
+    const bool rate = has_eps_ && dt > 0.0;
+    ops::for_rows("lesdem::fluid::va_set", m, 0, m.ny, [&](int j, int k) {
+      const double* e = cells.data() + static_cast<std::size_t>(m.nx) * (j + static_cast<std::size_t>(m.ny) * k);
+      for (int i = 0; i < m.nx; ++i) {
+        deps_(i, j, k) = rate ? (e[i] - eps_(i, j, k)) / dt : 0.0;
+        eps_(i, j, k) = e[i];
+      }
+    });
+    has_eps_ = true;
+    faces(m);
+  }
+
+  /// H += (1/2) u_f D_f: the skew-symmetric advection of momentum_rhs is the divergence
+  /// form minus u / 2 times each control volume's continuity defect D_f; adding it back
+  /// leaves (u . grad) u. Ghosts of u, v, w must be valid.
+  void correct_advection(const Metrics& m, const Field& u, const Field& v, const Field& w, Field& hu, Field& hv,
+                         Field& hw) {
+    ops::divergence(m, u, v, w, div_);
+    update_ghosts(div_);
+    const double* U = u.data(); const double* V = v.data(); const double* W = w.data();
+    const double* D = div_.data();
+    double* HU = hu.data(); double* HV = hv.data(); double* HW = hw.data();
+    const auto sj = u.stride_j(), sk = u.stride_k();
+    ops::for_rows("lesdem::fluid::va_advection", m, 0, m.ny, [&](int j, int k) {
+      const std::ptrdiff_t c0 = u.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) {
+        HU[c] += 0.25 * U[c] * (D[c - 1] + D[c]);
+        HW[c] += 0.25 * W[c] * (D[c - sk] + D[c]);
+      }
+      if (j > 0) {
+        const double ws = 0.25 * m.dy[j] * m.idyc[j + 1], wn = 0.25 * m.dy[j + 1] * m.idyc[j + 1];
+        for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) HV[c] += V[c] * (ws * D[c - sj] + wn * D[c]);
+      }
+    });
+  }
+
+  /// u += dt a / eps_f on interior faces: the fluid of a face holds rho eps_f V_f, so the
+  /// momentum a rho V_f dt changes its velocity by a dt / eps_f.
+  void add_source(const Metrics& m, Field& u, Field& v, Field& w, const Field& ax, const Field& ay, const Field& az,
+                  double dt) const {
+    ops::for_rows("lesdem::fluid::va_source", m, 0, m.ny, [&](int j, int k) {
+      const std::ptrdiff_t c0 = u.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) {
+        u.data()[c] += dt * ax.data()[c] / ex_.data()[c];
+        w.data()[c] += dt * az.data()[c] / ez_.data()[c];
+      }
+      if (j > 0)
+        for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) v.data()[c] += dt * ay.data()[c] / ey_.data()[c];
+    });
+  }
+
+  /// out = div(eps_f u) + d eps / dt at centres (the mass residual; ghosts of u, w valid).
+  void mass_residual(const Metrics& m, const Field& u, const Field& v, const Field& w, Field& out) const {
+    const double* U = u.data(); const double* V = v.data(); const double* W = w.data();
+    const double* X = ex_.data(); const double* Y = ey_.data(); const double* Z = ez_.data();
+    const double* R = deps_.data();
+    double* O = out.data();
+    const auto sj = u.stride_j(), sk = u.stride_k();
+    ops::for_rows("lesdem::fluid::va_mass", m, 0, m.ny, [&](int j, int k) {
+      const double iy = m.idy[j + 1];
+      const std::ptrdiff_t c0 = u.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c)
+        O[c] = (X[c + 1] * U[c + 1] - X[c] * U[c]) * m.idx + (Y[c + sj] * V[c + sj] - Y[c] * V[c]) * iy +
+               (Z[c + sk] * W[c + sk] - Z[c] * W[c]) * m.idz + R[c];
+    });
+  }
+
+  /// Projection of a substage of length c = alpha dt: solves div(eps_f grad phi) =
+  /// (div(eps_f u) + d eps / dt) / c (its volume mean removed: a closed periodic box keeps
+  /// its fluid volume) and sets u -= c grad phi. `phi` holds the first guess on entry (the
+  /// previous pressure) and the solution on exit, ghosts valid. Ghosts of u, v, w must be
+  /// valid. Throws lesdem::Error when max_iterations do not reach the tolerance.
+  template <class Poisson>
+  void project(const Metrics& m, Poisson& poisson, Field& u, Field& v, Field& w, Field& phi, double c) {
+    mass_residual(m, u, v, w, b_);
+    const double mean = sum(m, b_, b_, true) / m.ly;
+    axpby(m, b_, 1.0 / c, -mean / c, b_);  // b = (b - mean) / c
+    const double bnorm = std::sqrt(sum(m, b_, b_));
+    update_ghosts(phi);
+    apply(m, phi, q_);
+    combine(m, r_, b_, 1.0, q_, -1.0);  // r = b - L phi
+    double rnorm = std::sqrt(sum(m, r_, r_));
+    const double goal = opt_.tolerance * std::max(bnorm, rnorm);
+    iterations_ = 0;
+    if (rnorm > goal && rnorm > 0.0) {
+      precondition(poisson, z_);
+      copy(m, z_, d_);
+      double rz = sum(m, r_, z_);
+      for (int it = 1;; ++it) {
+        update_ghosts(d_);
+        apply(m, d_, q_);
+        const double alpha = rz / sum(m, d_, q_);
+        combine(m, phi, phi, 1.0, d_, alpha);
+        combine(m, r_, r_, 1.0, q_, -alpha);
+        rnorm = std::sqrt(sum(m, r_, r_));
+        iterations_ = it;
+        if (rnorm <= goal) break;
+        if (it >= opt_.max_iterations)
+          throw Error("VolumeAveraged.max_iterations (pressure residual " + lesdem::detail::to_text(rnorm / std::max(bnorm, 1e-300)) +
+                          " of the right-hand side, tolerance " + lesdem::detail::to_text(opt_.tolerance) + ")",
+                      std::to_string(opt_.max_iterations), "more iterations, or a larger tolerance or min_void_fraction");
+        precondition(poisson, z_);
+        const double rz_new = sum(m, r_, z_);
+        combine(m, d_, z_, 1.0, d_, rz_new / rz);
+        rz = rz_new;
+      }
+    }
+    update_ghosts(phi);
+    ops::subtract_gradient(m, u, v, w, phi, c);
+  }
+
+  /// Writes eps and the flag to a checkpoint writer (the rate follows from the next set()).
+  template <class Writer>
+  void save(Writer& wr) const {
+    wr.put("fluid/va/eps", eps_.span());
+    wr.put("fluid/va/deps", deps_.span());
+    wr.put("fluid/va/has_eps", std::int64_t{has_eps_ ? 1 : 0});
+  }
+  /// Restores what save() wrote.
+  template <class Reader>
+  void load(const Metrics& m, Reader& rd) {
+    rd.read_into("fluid/va/eps", eps_.span());
+    rd.read_into("fluid/va/deps", deps_.span());
+    has_eps_ = rd.get_int64("fluid/va/has_eps") != 0;
+    faces(m);
+  }
+
+ private:
+  // Face values from the centres: periodic and wall ghosts of eps first.
+  void faces(const Metrics& m) {
+    update_ghosts(eps_);
+    const double* E = eps_.data();
+    double* X = ex_.data(); double* Y = ey_.data(); double* Z = ez_.data();
+    const auto sj = eps_.stride_j(), sk = eps_.stride_k();
+    ops::for_rows("lesdem::fluid::va_faces", m, 0, m.ny + 1, [&](int j, int k) {
+      const std::ptrdiff_t c0 = eps_.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) {
+        if (j < m.ny) {
+          X[c] = 0.5 * (E[c - 1] + E[c]);
+          Z[c] = 0.5 * (E[c - sk] + E[c]);
+        }
+        Y[c] = j == 0 || j == m.ny ? 0.0 : 0.5 * (E[c - sj] + E[c]);  // no flux through the walls
+      }
+    });
+    exchange_periodic(ex_);
+    exchange_periodic(ey_);
+    exchange_periodic(ez_);
+  }
+  // out = L_eps phi = div(eps_f grad phi), the operator of the projection (phi's ghosts valid).
+  void apply(const Metrics& m, const Field& phi, Field& out) const {
+    const double* P = phi.data();
+    const double* X = ex_.data(); const double* Y = ey_.data(); const double* Z = ez_.data();
+    double* O = out.data();
+    const auto sj = phi.stride_j(), sk = phi.stride_k();
+    const double ix2 = m.idx * m.idx, iz2 = m.idz * m.idz;
+    ops::for_rows("lesdem::fluid::va_laplacian", m, 0, m.ny, [&](int j, int k) {
+      const double iy = m.idy[j + 1], in = m.idyc[j + 2], is = m.idyc[j + 1];
+      const std::ptrdiff_t c0 = phi.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c)
+        O[c] = (X[c + 1] * (P[c + 1] - P[c]) - X[c] * (P[c] - P[c - 1])) * ix2 +
+               (Y[c + sj] * (P[c + sj] - P[c]) * in - Y[c] * (P[c] - P[c - sj]) * is) * iy +
+               (Z[c + sk] * (P[c + sk] - P[c]) - Z[c] * (P[c] - P[c - sk])) * iz2;
+    });
+  }
+  // z = L^-1 r by the direct solver of the constant-coefficient Laplacian.
+  template <class Poisson>
+  void precondition(Poisson& poisson, Field& z) {
+    z = r_;
+    poisson.solve(z);
+  }
+  // Volume-weighted sum of a b (or of a alone when `plain_a`) over interior cells, / (dx dz).
+  double sum(const Metrics& m, const Field& a, const Field& b, bool plain_a = false) const {
+    const std::ptrdiff_t work = static_cast<std::ptrdiff_t>(m.nx) * m.ny * m.nz;
+    const double* A = a.data(); const double* B = b.data();
+    const double s = detail::reduce("lesdem::fluid::va_dot", m.ny, work, 0.0, [&](std::ptrdiff_t jj) {
+      const int j = static_cast<int>(jj);
+      double t = 0.0;
+      for (int k = 0; k < m.nz; ++k) {
+        const std::ptrdiff_t c0 = a.index(0, j, k);
+        if (plain_a)
+          for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) t += A[c];
+        else
+          for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) t += A[c] * B[c];
+      }
+      return t * m.dy[j + 1];
+    });
+    return s / (static_cast<double>(m.nx) * m.nz);
+  }
+  // out = alpha a + beta b (interior).
+  static void combine(const Metrics& m, Field& out, const Field& a, double alpha, const Field& b, double beta) {
+    const double* A = a.data(); const double* B = b.data();
+    double* O = out.data();
+    ops::for_rows("lesdem::fluid::va_axpy", m, 0, m.ny, [&](int j, int k) {
+      const std::ptrdiff_t c0 = out.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) O[c] = alpha * A[c] + beta * B[c];
+    });
+  }
+  // out = alpha a + beta (interior).
+  static void axpby(const Metrics& m, const Field& a, double alpha, double beta, Field& out) {
+    const double* A = a.data();
+    double* O = out.data();
+    ops::for_rows("lesdem::fluid::va_scale", m, 0, m.ny, [&](int j, int k) {
+      const std::ptrdiff_t c0 = out.index(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) O[c] = alpha * A[c] + beta;
+    });
+  }
+  static void copy(const Metrics& m, const Field& a, Field& out) { combine(m, out, a, 1.0, a, 0.0); }
+
+  equations::VolumeAveraged opt_{};
+  Field eps_, ex_, ey_, ez_, deps_, div_, b_, r_, z_, d_, q_;
+  bool has_eps_ = false;
+  int iterations_ = 0;
+};
+
+}  // namespace lesdem::fluid::detail
