@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include "lesdem/coupling/coupling.hpp"
 #include "lesdem/coupling/drag/gidaspow.hpp"
@@ -20,6 +21,8 @@
 #include "lesdem/dem/contact/hertz_mindlin.hpp"
 #include "lesdem/dem/system.hpp"
 #include "lesdem/fluid/channel_flow.hpp"
+#include "lesdem/fluid/equations/volume_averaged.hpp"
+#include "lesdem/fluid/forcing/constant_flow_rate.hpp"
 #include "lesdem/fluid/forcing/constant_pressure_gradient.hpp"
 #include "lesdem/grid/channel_grid.hpp"
 #include "lesdem/stepper/coupled_stepper.hpp"
@@ -304,4 +307,47 @@ TEST_CASE("rebinding one policy of a scene keeps the others", "[coupling][static
   STATIC_REQUIRE(std::is_same_v<Smag::fluid_type::forcing_type, fluid::forcing::ConstantFlowRate>);
   using One = PaperBarchan::with_coupling<cp::OneWay<cp::voidfraction::Kernel, PaperForces>>;
   STATIC_REQUIRE(!One::coupling_type::two_way);
+  using Averaged = PaperBarchan::with_equations<fluid::equations::VolumeAveraged>;
+  STATIC_REQUIRE(Averaged::fluid_type::volume_averaged);
+  STATIC_REQUIRE(std::is_same_v<Averaged::fluid_type::sgs_type, PaperBarchan::fluid_type::sgs_type>);
+  STATIC_REQUIRE(!PaperBarchan::fluid_type::volume_averaged);
+}
+
+namespace {
+// A fixed simple-cubic bed (8 x 8 x 8 grains of 0.5 mm at 0.55 mm spacing, immovable) filling
+// the channel, water held at a bulk (interstitial) velocity u: the driving pressure gradient
+// once steady, Pa/m, and the bed's mean void fraction.
+template <class Equations>
+std::pair<double, double> fixed_bed_pressure_gradient(double u) {
+  using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantFlowRate,
+                                   fluid::time::LowStorageRK3<fluid::time::ExplicitDiffusion>, fluid::poisson::DefaultFft, Equations>;
+  using F = cp::Forces<cp::force::Drag<cp::drag::Gidaspow>>;
+  using Scene = CoupledStepper<Fluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  const double a = 0.55e-3, l = 8 * a;
+  Scene sim([&] { return Fluid(Grid(l, l, l, 8, 16, 8), fluid::FluidProperties{1000.0, 1e-6}, {}, {.bulk_velocity = u}); },
+            box_grains(l, l, l, Vec3::Zero()), {}, StepperConfig{.dem_dt = 2e-4, .fluid_dt = 2e-4});
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) sim.grains().add_grain(Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a), 2.5e-4, 1e12);
+  sim.fluid().set_laminar(u);
+  sim.run_until(0.05);
+  const double phi = 512 * 4.18879020478639098 * std::pow(2.5e-4, 3) / (l * l * l);
+  return {1000.0 * sim.fluid().driving_acceleration(), 1.0 - phi};
+}
+}  // namespace
+
+TEST_CASE("a fixed bed's pressure drop is Ergun's in the superficial velocity with the volume-averaged equations",
+          "[coupling][stepper][volume_averaged]") {
+  // Gidaspow's dense branch is Ergun written for the volume-averaged equations: there the
+  // steady balance eps dp/dx = beta u gives Ergun's law in U_s = eps u; the incompressible
+  // equations balance dp/dx = beta u, eps times less (docs/coupling.md).
+  const double u = 1e-3, mu = 1e-3, d = 5e-4;
+  const auto [averaged, eps] = fixed_bed_pressure_gradient<fluid::equations::VolumeAveraged>(u);
+  const auto [plain, eps2] = fixed_bed_pressure_gradient<fluid::equations::Incompressible>(u);
+  const double phi = 1 - eps, us = eps * u;
+  const double ergun = 150 * mu * phi * phi * us / (eps * eps * eps * d * d) + 1.75 * 1000.0 * phi * us * us / (eps * eps * eps * d);
+  INFO("eps " << eps << ": dp/dx volume-averaged " << averaged << ", incompressible " << plain << ", Ergun " << ergun << " Pa/m");
+  CHECK(averaged == Approx(ergun).epsilon(0.05));
+  CHECK(plain == Approx(eps * ergun).epsilon(0.05));
+  CHECK(eps2 == eps);
 }

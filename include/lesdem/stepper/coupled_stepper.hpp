@@ -69,6 +69,13 @@ template <template <class, class, class, class, class, class> class F, class G, 
 struct rebind_sgs<F<G, S0, Fo, T, Fft, Eq>, S> {
   using type = F<G, S, Fo, T, Fft, Eq>;
 };
+template <class Fluid, class Equations>
+struct rebind_equations;
+template <template <class, class, class, class, class, class> class F, class G, class S, class Fo, class T, class Fft,
+          class E0, class E>
+struct rebind_equations<F<G, S, Fo, T, Fft, E0>, E> {
+  using type = F<G, S, Fo, T, Fft, E>;
+};
 }  // namespace detail
 
 /// \tparam Fluid    a fluid solver (fluid::ChannelFlow<...>) or NoFluid
@@ -101,6 +108,9 @@ class CoupledStepper {
   /// The same scene with another subgrid model.
   template <class Sgs>
   using with_sgs = CoupledStepper<typename detail::rebind_sgs<Fluid, Sgs>::type, Grains, Coupling>;
+  /// The same scene with other fluid equations (`with_equations<fluid::equations::VolumeAveraged>`).
+  template <class Equations>
+  using with_equations = CoupledStepper<typename detail::rebind_equations<Fluid, Equations>::type, Grains, Coupling>;
   /// The same scene with another coupling policy.
   template <class NewCoupling>
   using with_coupling = CoupledStepper<Fluid, Grains, NewCoupling>;
