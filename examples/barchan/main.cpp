@@ -32,6 +32,9 @@ using Coupling = ld::coupling::TwoWay<ld::coupling::voidfraction::Kernel,
     ld::coupling::Forces<ld::coupling::force::Drag<ld::coupling::drag::Gidaspow>, ld::coupling::force::PressureGradient,
                          ld::coupling::force::ViscousStress, ld::coupling::force::AddedMass>>;
 using Barchan = ld::CoupledStepper<Fluid, Grains, Coupling>;
+// The same scene with the volume-averaged fluid equations (CFDEM's set; the paper writes the
+// single-phase ones): `--set equations=volume-averaged`. The spin-up stays single-phase.
+using BarchanAveraged = Barchan::with_equations<ld::fluid::equations::VolumeAveraged>;
 
 namespace {
 
@@ -48,6 +51,7 @@ struct Params {
   double d = 0.5e-3, rho_p = 2500.0, youngs = 5e6, poisson = 0.45, restitution = 0.1, friction = 0.6;
   double rolling = 0.05;  // mu_r of rolling::ConstantTorque (0 = none)
   double wall_friction = -1.0;  // grain-floor/lid/inlet Coulomb mu; < 0 = friction (the paper: one mu)
+  std::string equations = "incompressible";  // or "volume-averaged" (eps in the fluid equations)
   double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
   // pile
@@ -152,6 +156,9 @@ Params make_preset(const ld::io::CommandLine& cl) {
   p.seed = cl.get_int("seed", p.seed);
   p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0) != 0;
   p.spinup_from = cl.get_string("spinup_from", p.spinup_from);
+  p.equations = cl.get_string("equations", p.equations);
+  if (p.equations != "incompressible" && p.equations != "volume-averaged")
+    throw ld::Error("--set equations", p.equations, "incompressible, volume-averaged");
   ld::require_positive("lx", p.lx), ld::require_positive("ly", p.ly), ld::require_positive("lz", p.lz);
   ld::require_at_least("grains", p.grains, 1);
   ld::require_positive("pile_radius", p.pile_radius);
@@ -246,8 +253,9 @@ Grains make_grains(const Params& p) {
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling});
 }
 
-Fluid make_fluid(const Params& p, double u_bulk) {
-  return Fluid(make_grid(p), ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
+template <class F = Fluid>
+F make_fluid(const Params& p, double u_bulk) {
+  return F(make_grid(p), ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
                ld::fluid::forcing::ConstantFlowRate{u_bulk});
 }
 
@@ -360,7 +368,8 @@ void write_grains_vtp(const fs::path& path, const G& g, const std::vector<double
                      ld::io::VtkArray("id", std::span<const std::uint64_t>(id))});
 }
 
-void write_fluid_vtr(const fs::path& path, const Fluid& flow, const std::vector<double>* eps) {
+template <class Flow>
+void write_fluid_vtr(const fs::path& path, const Flow& flow, const std::vector<double>* eps) {
   const auto& grid = flow.grid();
   const int nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
   const std::size_t cells = static_cast<std::size_t>(nx) * ny * nz;
@@ -401,6 +410,7 @@ struct RunState {
   std::uint64_t tracked_id = 0;
 };
 
+template <class Scene>
 int run(const ld::io::CommandLine& cl, const Params& p) {
   const double wall_start = ld::wall_seconds();
   const fs::path out = cl.out();
@@ -435,9 +445,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 
   // The coupled scene. The fluid starts at rest (flow rate held at 0) for the pour.
   Coupling coupling{};
-  Barchan sim([&] { return make_fluid(p, 0.0); }, make_grains(p), coupling,
+  Scene sim([&] { return make_fluid<typename Scene::fluid_type>(p, 0.0); }, make_grains(p), coupling,
               ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
-  auto& grains = sim.grains();
+  Grains& grains = sim.grains();
   RunState st;
   const fs::path pile_file = out / "pile.bin", state_file = out / "state.bin", fluid_file = out / "fluid.bin";
 
@@ -730,8 +740,10 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       st.next_vtk_fluid += p.vtk_fluid_dt;
     }
     const double steps_s = (st.steps_coupled - steps_at_session_start) / std::max(1e-9, ld::wall_seconds() - session_wall0);
+    std::string cg;
+    if constexpr (Scene::fluid_type::volume_averaged) cg = "  cg " + std::to_string(sim.fluid().pressure_iterations());
     progress.update(t, sim.steps(),
-                    "t/t_c = " + fmt(t / tc_est, "%.3f") + "  " + fmt(steps_s, "%.3g") + " steps/s  grains " + std::to_string(n));
+                    "t/t_c = " + fmt(t / tc_est, "%.3f") + "  " + fmt(steps_s, "%.3g") + " steps/s  grains " + std::to_string(n) + cg);
     if (ld::wall_seconds() > next_ckpt) {
       save_state();
       next_ckpt += 60.0 * p.checkpoint_minutes;
@@ -988,7 +1000,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double extrapolated_h =
       (spin_rate * p.full_spinup + pour_rate * p.full_pour + sec_per_sim_sec * 3.0 * tc_for_extrapolation) / 3600.0;
   ld::io::JsonObject summary, timers, params, paperj;
-  summary.set("preset", p.preset);
+  summary.set("preset", p.preset).set("equations", p.equations);
   summary.set("grains_initial", static_cast<long long>(initial_ids.size()));
   summary.set("grains_final", static_cast<long long>(grains.size()));
   summary.set("t_c", tc);
@@ -1142,10 +1154,10 @@ int main(int argc, char** argv) {
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
       "  rolling friction wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
-      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate\n",
+      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate equations\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();
-        return run(cl, p);
+        return p.equations == "volume-averaged" ? run<BarchanAveraged>(cl, p) : run<Barchan>(cl, p);
       });
 }

@@ -142,23 +142,36 @@ class VolumeAveraging {
     const double goal = opt_.tolerance * std::max(bnorm, rnorm);
     iterations_ = 0;
     if (rnorm > goal && rnorm > 0.0) {
-      precondition(poisson, z_);
+      precondition(m, poisson, z_);
       copy(m, z_, d_);
       double rz = sum(m, r_, z_);
       for (int it = 1;; ++it) {
         update_ghosts(d_);
-        apply(m, d_, q_);
-        const double alpha = rz / sum(m, d_, q_);
-        combine(m, phi, phi, 1.0, d_, alpha);
-        combine(m, r_, r_, 1.0, q_, -alpha);
-        rnorm = std::sqrt(sum(m, r_, r_));
+        const double dq = fused(m, [&](int j, std::ptrdiff_t c0, std::ptrdiff_t c1) {  // q = L d, sum d q
+          apply_row(m, d_, q_, j, c0, c1);
+          double t = 0.0;
+          for (std::ptrdiff_t q = c0; q < c1; ++q) t += d_.data()[q] * q_.data()[q];
+          return t;
+        });
+        const double alpha = rz / dq;
+        rnorm = std::sqrt(fused(m, [&](int, std::ptrdiff_t c0, std::ptrdiff_t c1) {  // phi, r updated, sum r^2
+          double* P = phi.data(); double* R = r_.data();
+          const double* D = d_.data(); const double* Q = q_.data();
+          double t = 0.0;
+          for (std::ptrdiff_t q = c0; q < c1; ++q) {
+            P[q] += alpha * D[q];
+            R[q] -= alpha * Q[q];
+            t += R[q] * R[q];
+          }
+          return t;
+        }));
         iterations_ = it;
         if (rnorm <= goal) break;
         if (it >= opt_.max_iterations)
           throw Error("VolumeAveraged.max_iterations (pressure residual " + lesdem::detail::to_text(rnorm / std::max(bnorm, 1e-300)) +
                           " of the right-hand side, tolerance " + lesdem::detail::to_text(opt_.tolerance) + ")",
                       std::to_string(opt_.max_iterations), "more iterations, or a larger tolerance or min_void_fraction");
-        precondition(poisson, z_);
+        precondition(m, poisson, z_);
         const double rz_new = sum(m, r_, z_);
         combine(m, d_, z_, 1.0, d_, rz_new / rz);
         rz = rz_new;
@@ -205,25 +218,47 @@ class VolumeAveraging {
     exchange_periodic(ey_);
     exchange_periodic(ez_);
   }
-  // out = L_eps phi = div(eps_f grad phi), the operator of the projection (phi's ghosts valid).
-  void apply(const Metrics& m, const Field& phi, Field& out) const {
+  // out = L_eps phi = div(eps_f grad phi) on the cells [c0, c1) of row j: the operator of
+  // the projection (phi's ghosts valid).
+  void apply_row(const Metrics& m, const Field& phi, Field& out, int j, std::ptrdiff_t c0, std::ptrdiff_t c1) const {
     const double* P = phi.data();
     const double* X = ex_.data(); const double* Y = ey_.data(); const double* Z = ez_.data();
     double* O = out.data();
     const auto sj = phi.stride_j(), sk = phi.stride_k();
     const double ix2 = m.idx * m.idx, iz2 = m.idz * m.idz;
+    const double iy = m.idy[j + 1], in = m.idyc[j + 2], is = m.idyc[j + 1];
+    for (std::ptrdiff_t c = c0; c < c1; ++c)
+      O[c] = (X[c + 1] * (P[c + 1] - P[c]) - X[c] * (P[c] - P[c - 1])) * ix2 +
+             (Y[c + sj] * (P[c + sj] - P[c]) * in - Y[c] * (P[c] - P[c - sj]) * is) * iy +
+             (Z[c + sk] * (P[c + sk] - P[c]) - Z[c] * (P[c] - P[c - sk])) * iz2;
+  }
+  void apply(const Metrics& m, const Field& phi, Field& out) const {
     ops::for_rows("lesdem::fluid::va_laplacian", m, 0, m.ny, [&](int j, int k) {
-      const double iy = m.idy[j + 1], in = m.idyc[j + 2], is = m.idyc[j + 1];
       const std::ptrdiff_t c0 = phi.index(0, j, k);
-      for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c)
-        O[c] = (X[c + 1] * (P[c + 1] - P[c]) - X[c] * (P[c] - P[c - 1])) * ix2 +
-               (Y[c + sj] * (P[c + sj] - P[c]) * in - Y[c] * (P[c] - P[c - sj]) * is) * iy +
-               (Z[c + sk] * (P[c + sk] - P[c]) - Z[c] * (P[c] - P[c - sk])) * iz2;
+      apply_row(m, phi, out, j, c0, c0 + m.nx);
     });
   }
-  // z = L^-1 r by the direct solver of the constant-coefficient Laplacian.
+  // Runs kernel(j, c0, c1) over every x-row of interior cells (one thread per j-plane, a
+  // fixed order: deterministic) and returns the volume-weighted sum of what it returns, / (dx dz).
+  template <class Kernel>
+  double fused(const Metrics& m, Kernel&& kernel) const {
+    const std::ptrdiff_t work = static_cast<std::ptrdiff_t>(m.nx) * m.ny * m.nz;
+    const double s = detail::reduce("lesdem::fluid::va_fused", m.ny, work, 0.0, [&](std::ptrdiff_t jj) {
+      const int j = static_cast<int>(jj);
+      double t = 0.0;
+      for (int k = 0; k < m.nz; ++k) {
+        const std::ptrdiff_t c0 = eps_.index(0, j, k);
+        t += kernel(j, c0, c0 + m.nx);
+      }
+      return t * m.dy[j + 1];
+    });
+    return s / (static_cast<double>(m.nx) * m.nz);
+  }
+  // z = L^-1 r by the direct solver of the constant-coefficient Laplacian. (Tried and
+  // dropped: the symmetric scaling E^-1/2 L^-1 E^-1/2, E = diag(eps), which needs about
+  // twice the iterations over a pile whose surface is a cell or two thick.)
   template <class Poisson>
-  void precondition(Poisson& poisson, Field& z) {
+  void precondition(const Metrics&, Poisson& poisson, Field& z) {
     z = r_;
     poisson.solve(z);
   }
