@@ -6,6 +6,7 @@
 // volume_averaged.hpp has the equations and what is left out).
 // IWYU pragma: private, include <lesdem/fluid.hpp>
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
