@@ -20,10 +20,6 @@ if(TARGET lesdem-barchan)
   set_tests_properties(example.barchan.outputs PROPERTIES DEPENDS example.barchan.smoke)
   add_test(NAME example.barchan.bad_input COMMAND lesdem-barchan --preset smoke --set pile_radius=-1 --out ${_out}_bad --quiet)
   set_tests_properties(example.barchan.bad_input PROPERTIES LABELS barchan WILL_FAIL TRUE)
-  add_test(NAME example.barchan.volume_averaged
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:lesdem-barchan> -DOUT=${_out}_va
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_barchan_va.cmake)
   add_test(NAME example.barchan.bad_equations COMMAND lesdem-barchan --preset smoke --set equations=averaged --out ${_out}_bad --quiet)
-  set_tests_properties(example.barchan.volume_averaged PROPERTIES LABELS barchan)
   set_tests_properties(example.barchan.bad_equations PROPERTIES LABELS barchan WILL_FAIL TRUE)
 endif()

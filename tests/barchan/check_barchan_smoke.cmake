@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # After `lesdem-barchan --preset smoke --out OUT`: summary.json holds issue 6's keys with
 # sane values, every output exists, --resume continues the run, and a truncated checkpoint
-# is refused with an error naming the file.
+# is refused with an error naming the file; the volume-averaged equations run end to end.
 # Runs the smoke preset with extra arguments; a failure names `what` and prints stderr.
 function(run_smoke what)
   execute_process(COMMAND ${EXE} --preset smoke --threads 1 --quiet ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -147,4 +147,19 @@ endif()
 summary_number(held "${hs}" t_hold)
 if(NOT held EQUAL 0.01)
   message(FATAL_ERROR "summary t_hold = ${held}, expected 0.01")
+endif()
+# The same scene with the volume-averaged fluid equations (pour, couple, fixed bed) from the
+# single-phase spin-up: it completes, says which equations it solved, and keeps its pile.
+file(REMOVE_RECURSE ${OUT}_va)
+run_smoke("volume-averaged equations" --out ${OUT}_va --set equations=volume-averaged --set spinup_from=${OUT}/spinup.bin)
+file(READ ${OUT}_va/summary.json vs)
+foreach(want "\"equations\": \"volume-averaged\"" "\"completed\": true")
+  string(FIND "${vs}" "${want}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "volume-averaged run: summary.json lacks ${want}")
+  endif()
+endforeach()
+summary_number(va_final "${vs}" grains_final)
+if("${va_final}" STREQUAL "" OR va_final GREATER 300 OR va_final LESS 250)
+  message(FATAL_ERROR "volume-averaged run: grains_final = ${va_final}, expected 250-300 of the 300 poured")
 endif()
