@@ -5,8 +5,9 @@
 // grading; n = 150 is the paper's grid (150 x 150 x 160 over 0.3 x 0.05 x 0.16 m).
 // BM_fluid_step_averaged: the same step with equations::VolumeAveraged over the paper's
 // pile (a cone of eps = 0.4, R = 25 mm, 8 mm high, smooth edge), at pressure tolerances
-// 1e-6 ... 1e-12 (second argument: -log10 tol): its cost beside BM_fluid_step<Les>, with
-// the CG iterations and the mass residual max |div(eps u)| dt / (u_bulk / dx) it leaves.
+// 1e-6 ... 1e-12 (second argument: -log10 tol), or over a flat bed of eps = 0.4, 4 mm deep
+// (third argument 1): its cost beside BM_fluid_step<Les>, with the CG iterations and the mass
+// residual max |div(eps u)| dt / (u_bulk / dx) it leaves.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -116,7 +117,8 @@ static void BM_fluid_step_averaged(benchmark::State& state) {
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i) {
         const double r = std::hypot((i + 0.5) * g.dx() - 0.15, (k + 0.5) * g.dz() - 0.08);
-        const double h = 0.008 * std::max(0.0, 1.0 - r / 0.025);  // the cone's surface height
+        // the cone's surface height, or a flat bed 4 mm deep (third argument 1)
+        const double h = state.range(2) == 1 ? 0.004 : 0.008 * std::max(0.0, 1.0 - r / 0.025);
         eps[i + static_cast<std::size_t>(g.nx()) * (j + static_cast<std::size_t>(g.ny()) * k)] =
             1.0 - 0.6 / (1.0 + std::exp((g.yc(j) - h) / 5e-4));
       }
@@ -141,6 +143,6 @@ BENCHMARK(BM_fluid_rhs_les) LESDEM_SIZES;
 BENCHMARK(BM_fluid_sgs_wale) LESDEM_SIZES;
 BENCHMARK_TEMPLATE(BM_fluid_step, Les) LESDEM_SIZES;
 BENCHMARK_TEMPLATE(BM_fluid_step, Dns) LESDEM_SIZES;
-BENCHMARK(BM_fluid_step_averaged)->ArgsProduct({{16, 64}, {6, 8, 10, 12}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_fluid_step_averaged)->ArgsProduct({{16, 64}, {6, 8, 10, 12}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -61,7 +61,9 @@ TEST_CASE("volume-averaged: a moving porous slab displaces exactly its own volum
   CHECK(worst < 1e-9 * speed);           // as much as the slab displaces, to the solver tolerance
   // what is left of div(eps u) + d eps / dt is the volume change no closed box can take
   CHECK(std::abs(flow.max_mass_residual() - std::abs(mean)) < 1e-8 * speed / g.dy(0));
-  CHECK(flow.pressure_iterations() >= 1);
+  // eps varies in y only (a flat bed): the preconditioner, built on the plane-mean eps, is
+  // then the exact inverse
+  CHECK(flow.pressure_iterations() <= 2);
 }
 
 TEST_CASE("volume-averaged: a porous slab across the flow carries the same flux at every section, faster inside",
@@ -78,7 +80,7 @@ TEST_CASE("volume-averaged: a porous slab across the flow carries the same flux 
       for (int j = 0; j < g.ny(); ++j) q[i] += ex(i, j, k) * flow.u()(i, j, k) * g.dy(j) * g.dz();
   double spread = 0.0;
   for (int i = 0; i < g.nx(); ++i) spread = std::max(spread, std::abs(q[i] - q[0]));
-  INFO("superficial flux " << q[0] << " m^3/s, spread " << spread);
+  INFO("superficial flux " << q[0] << " m^3/s, spread " << spread << ", " << flow.pressure_iterations() << " CG iterations");
   CHECK(spread < 1e-9 * q[0]);
   // in the slab (eps 0.5) the interstitial velocity is about twice that upstream
   const double inside = flow.u()(16, 12, 1), outside = flow.u()(0, 12, 1);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/fluid/detail/loops.hpp"
@@ -132,6 +133,7 @@ class VolumeAveraging {
   /// valid. Throws lesdem::Error when max_iterations do not reach the tolerance.
   template <class Poisson>
   void project(const Metrics& m, Poisson& poisson, Field& u, Field& v, Field& w, Field& phi, double c) {
+    if (weights_changed_) poisson.set_row_weights(row_eps_, row_face_eps_), weights_changed_ = false;
     mass_residual(m, u, v, w, b_);
     const double mean = sum(m, b_, b_, true) / m.ly;
     axpby(m, b_, 1.0 / c, -mean / c, b_);  // b = (b - mean) / c
@@ -218,6 +220,21 @@ class VolumeAveraging {
     exchange_periodic(ex_);
     exchange_periodic(ey_);
     exchange_periodic(ez_);
+    // plane means for the preconditioner (walls: 1, they carry no flux either way)
+    row_eps_.assign(static_cast<std::size_t>(m.ny), 0.0);
+    row_face_eps_.assign(static_cast<std::size_t>(m.ny) + 1, 1.0);
+    const double per = 1.0 / (static_cast<double>(m.nx) * m.nz);
+    for (int j = 0; j <= m.ny; ++j) {
+      double se = 0.0, sf = 0.0;
+      for (int k = 0; k < m.nz; ++k)
+        for (int i = 0; i < m.nx; ++i) {
+          if (j < m.ny) se += eps_(i, j, k);
+          sf += ey_(i, j, k);
+        }
+      if (j < m.ny) row_eps_[j] = se * per;
+      if (j > 0 && j < m.ny) row_face_eps_[j] = sf * per;
+    }
+    weights_changed_ = true;
   }
   // out = L_eps phi = div(eps_f grad phi) on the cells [c0, c1) of row j: the operator of
   // the projection (phi's ghosts valid).
@@ -255,13 +272,15 @@ class VolumeAveraging {
     });
     return s / (static_cast<double>(m.nx) * m.nz);
   }
-  // z = L^-1 r by the direct solver of the constant-coefficient Laplacian. (Tried and
-  // dropped: the symmetric scaling E^-1/2 L^-1 E^-1/2, E = diag(eps), which needs about
-  // twice the iterations over a pile whose surface is a cell or two thick.)
+  // z = M^-1 r, M = div(eps_row grad) with eps_row the plane mean of eps per row (and per
+  // y-face), which the direct solver inverts exactly: a flat bed converges at once, a local
+  // pile in about as many iterations as eps_max / eps_min asks. (Tried and dropped: the
+  // symmetric scaling E^-1/2 L^-1 E^-1/2, E = diag(eps), which needs about twice the
+  // iterations over a pile whose surface is a cell or two thick.)
   template <class Poisson>
   void precondition(const Metrics&, Poisson& poisson, Field& z) {
     z = r_;
-    poisson.solve(z);
+    poisson.solve_weighted(z);
   }
   // Volume-weighted sum of a b (or of a alone when `plain_a`) over interior cells, / (dx dz).
   double sum(const Metrics& m, const Field& a, const Field& b, bool plain_a = false) const {
@@ -303,7 +322,8 @@ class VolumeAveraging {
 
   equations::VolumeAveraged opt_{};
   Field eps_, ex_, ey_, ez_, deps_, div_, b_, r_, z_, d_, q_;
-  bool has_eps_ = false;
+  std::vector<double> row_eps_, row_face_eps_;  // plane means of eps: the preconditioner's weights
+  bool has_eps_ = false, weights_changed_ = true;
   int iterations_ = 0;
 };
 
