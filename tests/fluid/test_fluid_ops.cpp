@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "lesdem/fluid.hpp"
 
@@ -21,15 +22,33 @@ void fill_random(Field& f, int ny_points, unsigned seed) {
     for (int j = 0; j < ny_points; ++j)
       for (int i = 0; i < f.nx(); ++i) f(i, j, k) = d(rng);
 }
-// Independent discrete Laplacian (div grad with zero wall flux) at cell centres.
-double laplacian(const Geo& g, const Field& p, int i, int j, int k) {
+// Independent discrete div(w grad) with zero wall flux at cell centres, w = wc(j) in x and z,
+// wf(j) across y-face j (1 and 1: the Laplacian).
+double laplacian(const Geo& g, const Field& p, int i, int j, int k, const std::vector<double>* wc = nullptr,
+                 const std::vector<double>* wf = nullptr) {
   const int nx = g.nx(), nz = g.nz(), ny = g.ny();
   auto P = [&](int a, int b, int c) { return p(((a % nx) + nx) % nx, b, ((c % nz) + nz) % nz); };
-  double r = (P(i + 1, j, k) - 2 * P(i, j, k) + P(i - 1, j, k)) / (g.dx() * g.dx()) +
-             (P(i, j, k + 1) - 2 * P(i, j, k) + P(i, j, k - 1)) / (g.dz() * g.dz());
-  const double fn = j < ny - 1 ? (P(i, j + 1, k) - P(i, j, k)) / (g.yc(j + 1) - g.yc(j)) : 0.0;
-  const double fs = j > 0 ? (P(i, j, k) - P(i, j - 1, k)) / (g.yc(j) - g.yc(j - 1)) : 0.0;
+  const double w = wc ? (*wc)[j] : 1.0, wn = wf ? (*wf)[j + 1] : 1.0, ws = wf ? (*wf)[j] : 1.0;
+  double r = w * ((P(i + 1, j, k) - 2 * P(i, j, k) + P(i - 1, j, k)) / (g.dx() * g.dx()) +
+                  (P(i, j, k + 1) - 2 * P(i, j, k) + P(i, j, k - 1)) / (g.dz() * g.dz()));
+  const double fn = j < ny - 1 ? wn * (P(i, j + 1, k) - P(i, j, k)) / (g.yc(j + 1) - g.yc(j)) : 0.0;
+  const double fs = j > 0 ? ws * (P(i, j, k) - P(i, j - 1, k)) / (g.yc(j) - g.yc(j - 1)) : 0.0;
   return r + (fn - fs) / g.dy(j);
+}
+// max |phi - exact - c| / max |exact|, c the mean offset of the first row (the solver's gauge).
+double gauge_error(const Field& phi, const Field& exact, int ny) {
+  const int nx = phi.nx(), nz = phi.nz();
+  double shift = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) shift += (phi(i, 0, k) - exact(i, 0, k)) / (nx * nz);
+  double err = 0.0, sol_max = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        err = std::max(err, std::abs(phi(i, j, k) - exact(i, j, k) - shift));
+        sol_max = std::max(sol_max, std::abs(exact(i, j, k)));
+      }
+  return err / sol_max;
 }
 }  // namespace
 
@@ -49,18 +68,31 @@ TEMPLATE_TEST_CASE("FFT-tridiagonal Poisson solver is exact on a stretched grid"
       for (int i = 0; i < nx; ++i) phi(i, j, k) = laplacian(g, exact, i, j, k);
   poisson::FftTridiagonal<TestType> solver(g);
   solver.solve(phi);
-  double shift = 0.0;
-  for (int k = 0; k < nz; ++k)
-    for (int i = 0; i < nx; ++i) shift += (phi(i, 0, k) - exact(i, 0, k)) / (nx * nz);
-  double err = 0.0, sol_max = 0.0;
-  for (int k = 0; k < nz; ++k)
+  const double err = gauge_error(phi, exact, 24);
+  INFO("max relative error " << err);
+  CHECK(err < 1e-11);
+}
+
+TEST_CASE("FFT-tridiagonal solver with y-dependent weights is exact for div(w(y) grad)", "[fluid][poisson]") {
+  const Geo g(1.3, 2.0, 0.7, 12, 24, 10, grid::GeometricStretching{6.0});
+  std::vector<double> wc(24), wf(25, 1.0);
+  for (int j = 0; j < 24; ++j) wc[j] = 0.35 + 0.65 * std::pow(std::sin(0.7 * j), 2);  // a layered bed
+  for (int j = 1; j < 24; ++j) wf[j] = 0.5 * (wc[j - 1] + wc[j]);
+  Field exact(12, 24, 10, Staggering::centre), phi(exact), plain(exact);
+  fill_random(exact, 24, 11);
+  for (int k = 0; k < 10; ++k)
     for (int j = 0; j < 24; ++j)
-      for (int i = 0; i < nx; ++i) {
-        err = std::max(err, std::abs(phi(i, j, k) - exact(i, j, k) - shift));
-        sol_max = std::max(sol_max, std::abs(exact(i, j, k)));
-      }
-  INFO("max error " << err);
-  CHECK(err / sol_max < 1e-11);
+      for (int i = 0; i < 12; ++i) phi(i, j, k) = laplacian(g, exact, i, j, k, &wc, &wf);
+  plain = phi;
+  poisson::FftTridiagonal<> solver(g);
+  solver.solve_weighted(plain);  // no weights set yet: the Laplacian's inverse
+  solver.set_row_weights(wc, wf);
+  solver.solve_weighted(phi);
+  const double err = gauge_error(phi, exact, 24);
+  INFO("max relative error " << err);
+  CHECK(err < 1e-11);
+  CHECK(gauge_error(plain, exact, 24) > 1e-2);  // the weights matter
+  CHECK_THROWS_WITH(solver.set_row_weights(wc, wc), Catch::Contains("set_row_weights"));
 }
 
 TEST_CASE("projection leaves div u at round-off on every stretching", "[fluid][poisson]") {
