@@ -3,7 +3,8 @@
 //   single     one 0.5 mm glass bead in still water: v(t) vs the closure's terminal velocity
 //   suspension hindered settling of a periodic suspension vs Richardson-Zaki (gravity along
 //              the periodic x axis, zero net fluid flux held by the flow-rate forcing)
-//   bed        a fixed packed bed under a pressure drop vs Ergun
+//   bed        a fixed packed bed under a pressure drop vs Ergun (--set equations=volume-averaged:
+//              with the volume-averaged fluid equations, whose balance Ergun is)
 //   smoke      a few steps of each, for the test suite
 // Built only from lesdem's public types; the drag closure is a type, chosen here at run time
 // by --set closure=... among the shipped ones to compare them.
@@ -50,6 +51,7 @@ struct Params {
   double bed_velocity = 1e-3;   // bed: bulk (interstitial) velocity, m/s
   int grains = 0;               // suspension: 0 = from the solid fraction
   std::string closure = "schiller-naumann";
+  std::string equations = "incompressible";  // bed: or "volume-averaged" (Ergun's own balance)
   bool quiet = false;
 };
 
@@ -169,9 +171,11 @@ static ld::io::JsonObject run_suspension(const Params& P, const fs::path& out) {
   return j;
 }
 
-template <class Closure>
-static ld::io::JsonObject run_bed(const Params& P, const fs::path& out) {
-  using Fluid = ld::fluid::ChannelFlow<Grid, ld::fluid::sgs::None, ld::fluid::forcing::ConstantFlowRate>;
+template <class Closure, class Equations>
+static ld::io::JsonObject run_bed_with(const Params& P, const fs::path& out) {
+  using Fluid = ld::fluid::ChannelFlow<Grid, ld::fluid::sgs::None, ld::fluid::forcing::ConstantFlowRate,
+                                       ld::fluid::time::LowStorageRK3<ld::fluid::time::ExplicitDiffusion>,
+                                       ld::fluid::poisson::DefaultFft, Equations>;
   using F = cp::Forces<cp::force::Drag<Closure>>;
   using Scene = ld::CoupledStepper<Fluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
   const double a = 0.55e-3;  // simple cubic lattice spacing: solid fraction pi/6 (d/a)^3
@@ -196,16 +200,23 @@ static ld::io::JsonObject run_bed(const Params& P, const fs::path& out) {
   progress.finish(sim.time(), sim.steps());
   series.write(out / "pressure_gradient.csv");
   const double phi = M_PI / 6 * std::pow(P.d / a, 3), eps = 1 - phi, mu = P.rho_f * P.nu, u = P.bed_velocity;
-  // Ergun with the superficial velocity eps u, and the same law in this (not volume-averaged) model.
+  // Ergun with the superficial velocity eps u; the single-phase equations balance beta u
+  // instead of beta u / eps, i.e. eps times Ergun; the volume-averaged ones give Ergun itself.
   const double us = eps * u;
   const double ergun = 150 * mu * phi * phi * us / (eps * eps * eps * P.d * P.d) + 1.75 * P.rho_f * phi * us * us / (eps * eps * eps * P.d);
-  const double model = (150 * phi * phi * mu / (eps * P.d * P.d) + 1.75 * phi * P.rho_f * u / P.d) * u;
+  const double model = Equations::volume_averaged ? ergun : (150 * phi * phi * mu / (eps * P.d * P.d) + 1.75 * phi * P.rho_f * u / P.d) * u;
   const double dpdx = series.data().back()[1];
   ld::io::JsonObject j;
   j.set("solid_fraction", phi).set("pressure_gradient", dpdx).set("ergun_superficial", ergun)
       .set("model_expectation", model).set("rel_error_vs_model", std::abs(dpdx - model) / model)
-      .set("rel_error_vs_ergun", std::abs(dpdx - ergun) / ergun).set("steps", sim.steps());
+      .set("rel_error_vs_ergun", std::abs(dpdx - ergun) / ergun).set("steps", sim.steps())
+      .set("equations", Equations::volume_averaged ? "volume-averaged" : "incompressible");
   return j;
+}
+template <class Closure>
+static ld::io::JsonObject run_bed(const Params& P, const fs::path& out) {
+  if (P.equations == "volume-averaged") return run_bed_with<Closure, ld::fluid::equations::VolumeAveraged>(P, out);
+  return run_bed_with<Closure, ld::fluid::equations::Incompressible>(P, out);
 }
 
 template <template <class> class Run>
@@ -244,6 +255,9 @@ int main(int argc, char** argv) {
         P.solid_fraction = cl.get("solid_fraction", P.solid_fraction);
         P.d = cl.get("diameter", P.d);
         P.grains = static_cast<int>(cl.get_int("grains", P.grains));
+        P.equations = cl.get_string("equations", P.equations);
+        if (P.equations != "incompressible" && P.equations != "volume-averaged")
+          throw ld::Error("--set equations", P.equations, "incompressible, volume-averaged");
         cl.check_all_used();
         ld::require_positive("t_end", P.t_end);
         ld::require_in_range("solid_fraction", P.solid_fraction, 0.0, 0.4, {false, true});
