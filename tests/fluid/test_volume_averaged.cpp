@@ -14,8 +14,12 @@
 using namespace lesdem;
 using namespace lesdem::fluid;
 using Geo = grid::ChannelGrid<grid::GeometricStretching>;
-using Averaged = ChannelFlow<Geo, sgs::None, forcing::ConstantPressureGradient, time::LowStorageRK3<time::ExplicitDiffusion>,
-                             poisson::DefaultFft, equations::VolumeAveraged>;
+template <class TimeScheme>
+using AveragedWith = ChannelFlow<Geo, sgs::None, forcing::ConstantPressureGradient, TimeScheme, poisson::DefaultFft,
+                                 equations::VolumeAveraged>;
+using Explicit = time::LowStorageRK3<time::ExplicitDiffusion>;
+using Implicit = time::LowStorageRK3<time::CrankNicolsonWallNormal>;
+using Averaged = AveragedWith<Explicit>;
 using Plain = ChannelFlow<Geo, sgs::None, forcing::ConstantPressureGradient>;
 
 namespace {
@@ -34,9 +38,10 @@ std::vector<double> eps_cells(const Geo& g, F&& eps) {
 double slab(double y, double yc, double w = 0.15) { return 1.0 - 0.6 * std::exp(-std::pow((y - yc) / w, 2)); }
 }  // namespace
 
-TEST_CASE("volume-averaged: a moving porous slab displaces exactly its own volume of water", "[fluid][volume_averaged]") {
+TEMPLATE_TEST_CASE("volume-averaged: a moving porous slab displaces exactly its own volume of water",
+                   "[fluid][volume_averaged]", Explicit, Implicit) {
   const Geo g(1.0, 2.0, 0.5, 4, 48, 2, grid::GeometricStretching{2.0});
-  Averaged flow(g, FluidProperties{1000.0, 1e-3}, {}, forcing::ConstantPressureGradient{0.0});
+  AveragedWith<TestType> flow(g, FluidProperties{1000.0, 1e-3}, {}, forcing::ConstantPressureGradient{0.0});
   const double dt = 1e-3, speed = 0.5;  // the slab rises at 0.5 m/s
   flow.set_void_fraction(eps_cells(g, [](double, double y, double) { return slab(y, 0.8); }), 0.0);
   flow.set_void_fraction(eps_cells(g, [&](double, double y, double) { return slab(y, 0.8 + speed * dt); }), dt);
@@ -114,7 +119,9 @@ TEST_CASE("volume-averaged with eps = 1 is the incompressible solver", "[fluid][
   CHECK(a.pressure_iterations() <= 1);  // the preconditioner is then the exact inverse
 }
 
-TEST_CASE("volume-averaged restart carries eps and its rate: bit-identical", "[fluid][volume_averaged][checkpoint]") {
+TEMPLATE_TEST_CASE("volume-averaged restart carries eps and its rate: bit-identical", "[fluid][volume_averaged][checkpoint]",
+                   Explicit, Implicit) {
+  using Averaged = AveragedWith<TestType>;
   const Geo g(1.0, 2.0, 0.5, 8, 16, 4, grid::GeometricStretching{2.0});
   auto eps_at = [&](double t) {
     return eps_cells(g, [t](double x, double y, double) { return slab(y, 0.7 + 0.3 * t + 0.05 * std::sin(6.28 * x)); });

@@ -293,47 +293,31 @@ class ChannelFlow {
         }
       }
       source.apply(*this, a * dt);
-      if constexpr (volume_averaged && Forcing::holds_flow_rate) {
-        // before the projection: a uniform shift would break div(eps u) where eps varies,
-        // and the projection leaves the bulk velocity unchanged (periodic x)
-        const double du = target_ub_ - bulk_velocity();
-        add_uniform_u(du);
-        shift_total += du;
-      }
+      // volume-averaged: the flow-rate shift goes before the projection (after it, a
+      // uniform shift would break div(eps u) where eps varies; the projection leaves the
+      // bulk velocity unchanged, x being periodic)
+      if constexpr (volume_averaged && Forcing::holds_flow_rate) shift_total += shift_to_target_flow_rate();
       {
         auto sc = timers_.scope(t_pressure_);
         update_ghosts(u_);
         update_ghosts(v_);
         update_ghosts(w_);
+        Field& q = implicit_y ? phi_ : p_;  // the pressure, or its increment (Crank-Nicolson)
         if constexpr (volume_averaged) {
-          if constexpr (!implicit_y) {
-            va_.project(m_, poisson_, u_, v_, w_, p_, a * dt);
-          } else {
-            va_.project(m_, poisson_, u_, v_, w_, phi_, a * dt);
-            double* P = p_.data();
-            const double* F = phi_.data();
-            for (std::size_t q = 0; q < p_.size(); ++q) P[q] += F[q];
-          }
-        } else if constexpr (!implicit_y) {
-          ops::divergence(m_, u_, v_, w_, p_, 1.0 / (a * dt));
-          poisson_.solve(p_);
-          update_ghosts(p_);
-          ops::subtract_gradient(m_, u_, v_, w_, p_, a * dt);
-        } else {  // p += phi
-          ops::divergence(m_, u_, v_, w_, phi_, 1.0 / (a * dt));
-          poisson_.solve(phi_);
-          update_ghosts(phi_);
-          ops::subtract_gradient(m_, u_, v_, w_, phi_, a * dt);
+          va_.project(m_, poisson_, u_, v_, w_, q, a * dt);
+        } else {
+          ops::divergence(m_, u_, v_, w_, q, 1.0 / (a * dt));
+          poisson_.solve(q);
+          update_ghosts(q);
+          ops::subtract_gradient(m_, u_, v_, w_, q, a * dt);
+        }
+        if constexpr (implicit_y) {  // p += phi
           double* P = p_.data();
           const double* F = phi_.data();
-          for (std::size_t q = 0; q < p_.size(); ++q) P[q] += F[q];
+          for (std::size_t c = 0; c < p_.size(); ++c) P[c] += F[c];
         }
       }
-      if constexpr (!volume_averaged && Forcing::holds_flow_rate) {
-        const double du = target_ub_ - bulk_velocity();
-        add_uniform_u(du);
-        shift_total += du;
-      }
+      if constexpr (!volume_averaged && Forcing::holds_flow_rate) shift_total += shift_to_target_flow_rate();
       update_ghosts(u_);
       update_ghosts(v_);
       update_ghosts(w_);
@@ -498,6 +482,8 @@ class ChannelFlow {
     wr.put("fluid/stats/sums", stats_.sums());
     wr.put("fluid/stats/samples", std::int64_t{stats_.samples()});
     if constexpr (volume_averaged) va_.save(wr);
+    // the averaged projection starts its iterations from the last increment: a restart needs it
+    if constexpr (volume_averaged && implicit_y) wr.put("fluid/phi", phi_.span());
     wr.write(path);
   }
 
@@ -535,7 +521,11 @@ class ChannelFlow {
       // a single-phase state (e.g. a spin-up written by the incompressible solver) starts at eps = 1
       detail::VolumeAveraging va(m_, va_.options());
       if (rd.contains("fluid/va/eps")) va.load(m_, rd);
+      Field phi(m_.nx, m_.ny, m_.nz, Staggering::centre);
+      if constexpr (implicit_y)
+        if (rd.contains("fluid/phi")) rd.read_into("fluid/phi", phi.span());
       va_ = std::move(va);
+      phi_ = std::move(phi);
     }
     u_ = std::move(u), v_ = std::move(v), w_ = std::move(w), p_ = std::move(p);
     stats_ = std::move(st);
@@ -658,6 +648,12 @@ class ChannelFlow {
           OV[c] = hv;
         }
     });
+  }
+  // Shifts u uniformly to the target bulk velocity; returns the shift, m/s.
+  double shift_to_target_flow_rate() {
+    const double du = target_ub_ - bulk_velocity();
+    add_uniform_u(du);
+    return du;
   }
   void add_uniform_u(double du) {
     ops::for_rows("lesdem::fluid::flow_rate", m_, 0, m_.ny, [&](int j, int k) {
