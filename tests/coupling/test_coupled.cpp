@@ -351,3 +351,45 @@ TEST_CASE("a fixed bed's pressure drop is Ergun's in the superficial velocity wi
   CHECK(plain == Approx(eps * ergun).epsilon(0.05));
   CHECK(eps2 == eps);
 }
+
+TEST_CASE("volume-averaged stepper: water flows back through a rising cloud as much as the grains displace",
+          "[coupling][stepper][volume_averaged]") {
+  // A closed channel (walls below and above): what the grains carry up through a horizontal
+  // plane, the water must carry down. The cloud is a lattice with one layer per cell height,
+  // rising by exactly one layer in 20 steps: through a plane inside it pass exactly one
+  // layer's grain volume and, back, as much water. The stepper hands the coupler's eps and
+  // the interval between two of them to the fluid (d eps/dt is one interval late, so the
+  // water's count starts one step after the grains').
+  using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient,
+                                   fluid::time::LowStorageRK3<fluid::time::ExplicitDiffusion>, fluid::poisson::DefaultFft,
+                                   fluid::equations::VolumeAveraged>;
+  using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>>;
+  using Scene = CoupledStepper<Fluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  const double vp = 0.05, dt = 1e-3;  // m/s upwards (too heavy to be slowed), 20 steps per 1 mm layer
+  Scene sim([] { return Fluid(Grid(0.02, 0.04, 0.02, 10, 40, 10), fluid::FluidProperties{1000.0, 1e-6}, {},
+                              fluid::forcing::ConstantPressureGradient{0.0}); },
+            box_grains(0.02, 0.04, 0.02, Vec3::Zero()), {}, StepperConfig{.dem_dt = dt, .fluid_dt = dt});
+  const double r = 2.5e-4;
+  for (int a = 0; a < 12; ++a)
+    for (int b = 0; b < 8; ++b)
+      for (int c = 0; c < 12; ++c)
+        sim.grains().add_grain(Vec3(0.0014 + 1.5e-3 * a, 0.0155 + 1e-3 * b, 0.0014 + 1.5e-3 * c), r, 1e12, Vec3(0.0, vp, 0.0));
+  const auto& g = sim.fluid().grid();
+  const int j = 19;  // the face at y = 19 mm, inside the cloud (15.5-22.5 mm, then 16.5-23.5 mm)
+  auto water_flux = [&] {
+    const auto& ey = sim.fluid().face_void_fraction(fluid::Staggering::face_y);
+    double q = 0.0;
+    for (int k = 0; k < g.nz(); ++k)
+      for (int i = 0; i < g.nx(); ++i) q += ey(i, j, k) * sim.fluid().v()(i, j, k) * g.dx() * g.dz();
+    return q;
+  };
+  sim.step();
+  double water = 0.0;
+  for (int s = 0; s < 20; ++s) {
+    sim.step();
+    water += water_flux() * dt;
+  }
+  const double layer = 144 * 4.18879020478639098 * r * r * r;
+  INFO("water volume through y = " << g.yf(j) << ": " << water << " m^3, one layer of grains " << layer << " m^3");
+  CHECK(water == Approx(-layer).epsilon(0.02));
+}
