@@ -44,8 +44,6 @@ class VolumeAveraging {
   const Field& face_eps(Staggering s) const {
     return s == Staggering::face_x ? ex_ : s == Staggering::face_y ? ey_ : s == Staggering::face_z ? ez_ : eps_;
   }
-  const Field& deps_dt() const { return deps_; }  ///< d eps / dt at centres, 1/s
-  bool has_eps() const { return has_eps_; }      ///< set() was called at least once
   int last_iterations() const { return iterations_; }  ///< CG iterations of the last projection
 
   /// New eps per cell (c = i + nx (j + ny k), each in (0, 1]); dt (s) since the previous
