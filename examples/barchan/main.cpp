@@ -441,7 +441,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   // Phase 1.
   SpinupResult spin;
   if (!resuming) spin = spinup(cl, p, out);
-  else spin.file = resume_dir / "spinup.bin";
+  else spin.file = p.spinup_from.empty() ? resume_dir / "spinup.bin" : fs::path(p.spinup_from);  // the run's, or the one it reused
 
   // The coupled scene. The fluid starts at rest (flow rate held at 0) for the pour.
   Coupling coupling{};
@@ -557,7 +557,11 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     spin.u_tau = rd.get_double("run/spinup_u_tau");
     spin.time = rd.contains("run/spinup_time") ? rd.get_double("run/spinup_time") : 0.0;
     if (resume_dir != out) {
-      fs::copy_file(resume_dir / "spinup.bin", out / "spinup.bin", fs::copy_options::overwrite_existing);
+      if (!fs::exists(resume_dir / "pile.bin"))
+        throw ld::Error("--resume " + resume_dir.string(), "no pile.bin", "the directory of a coupled lesdem-barchan run");
+      // the spin-up field travels with the run when there is one (a run that reused another's
+      // via spinup_from has none of its own)
+      if (fs::exists(spin.file)) fs::copy_file(spin.file, out / "spinup.bin", fs::copy_options::overwrite_existing);
       fs::copy_file(resume_dir / "pile.bin", pile_file, fs::copy_options::overwrite_existing);
     }
   }

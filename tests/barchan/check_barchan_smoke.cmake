@@ -163,3 +163,12 @@ summary_number(va_final "${vs}" grains_final)
 if("${va_final}" STREQUAL "" OR va_final GREATER 300 OR va_final LESS 250)
   message(FATAL_ERROR "volume-averaged run: grains_final = ${va_final}, expected 250-300 of the 300 poured")
 endif()
+# A run that reused another's spin-up (spinup_from) has none of its own: it resumes all the same.
+file(REMOVE_RECURSE ${OUT}_va_resumed)
+run_smoke("resuming a run that reused a spin-up" --resume ${OUT}_va --out ${OUT}_va_resumed --set equations=volume-averaged
+          --set spinup_from=${OUT}/spinup.bin --set t_end=0.05)
+file(READ ${OUT}_va_resumed/summary.json vr)
+summary_number(t_va "${vr}" simulated_time)
+if("${t_va}" STREQUAL "" OR t_va LESS 0.0499)
+  message(FATAL_ERROR "the resumed volume-averaged run ended at '${t_va}' s, expected 0.05 s")
+endif()
