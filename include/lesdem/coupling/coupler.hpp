@@ -41,7 +41,8 @@ struct FaceSource {
   ///@{
   fluid::Field ax, ay, az;
   ///@}
-  /// Adds dt_sub * a to the fluid's u, v, w (ghosts included).
+  /// Adds dt_sub * a to the fluid's u, v, w (ghosts included; a volume-averaged fluid adds
+  /// dt_sub * a / eps_face on its interior faces).
   template <class Fluid>
   void apply(Fluid& f, double dt_sub) const {
     if constexpr (volume_averaged_fluid<Fluid>) {
