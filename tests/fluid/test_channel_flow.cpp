@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <vector>
 
 #include "lesdem/fluid.hpp"
 
@@ -113,10 +114,21 @@ struct Brake {  // a streamwise momentum sink acting in every substage
 };
 }  // namespace
 
-TEST_CASE("constant flow rate holds the bulk velocity to round-off, with a source acting", "[fluid][forcing]") {
+TEMPLATE_TEST_CASE("constant flow rate holds the bulk velocity to round-off, with a source acting", "[fluid][forcing]",
+                   equations::Incompressible, equations::VolumeAveraged) {
   const Geo g(0.3, 0.05, 0.16, 16, 24, 16, grid::GeometricStretching{10.0});
-  ChannelFlow<Geo, sgs::Wale, forcing::ConstantFlowRate> flow(g, FluidProperties{}, {}, forcing::ConstantFlowRate{0.294});
+  ChannelFlow<Geo, sgs::Wale, forcing::ConstantFlowRate, Explicit, poisson::DefaultFft, TestType> flow(
+      g, FluidProperties{}, {}, forcing::ConstantFlowRate{0.294});
   flow.set_turbulent(0.25, 0.0168, 0.2);
+  if constexpr (TestType::volume_averaged) {  // a porous mound on the lower wall
+    std::vector<double> eps(static_cast<std::size_t>(g.cells()));
+    for (int k = 0; k < 16; ++k)
+      for (int j = 0; j < 24; ++j)
+        for (int i = 0; i < 16; ++i)
+          eps[i + 16 * (j + 24 * static_cast<std::size_t>(k))] =
+              g.yc(j) < 0.005 * std::exp(-std::pow((i - 8) / 3.0, 2) - std::pow((k - 8) / 3.0, 2)) ? 0.45 : 1.0;
+    flow.set_void_fraction(eps, 0.0);
+  }
   Brake brake;
   for (int s = 0; s < 10; ++s) {
     flow.step(flow.stable_dt(0.5), brake);
@@ -124,7 +136,8 @@ TEST_CASE("constant flow rate holds the bulk velocity to round-off, with a sourc
   }
   CHECK(brake.calls == 30);
   CHECK(flow.driving_acceleration() > 0.0);
-  CHECK(flow.max_divergence() * g.dy(0) / flow.max_velocity() < 1e-12);
+  // the continuity of the equations solved, div u or div(eps u), at round-off / tolerance
+  CHECK(flow.max_mass_residual() * g.dy(0) / flow.max_velocity() < 1e-12);
 }
 
 TEST_CASE("restart from a checkpoint is bit-identical; damaged checkpoints are refused", "[fluid][checkpoint]") {
