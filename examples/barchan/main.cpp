@@ -532,6 +532,11 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       throw ld::Error("recirculate", p.recirculate ? "1" : "0",
                       std::string("the value of the run being resumed (") + (was_recirculating ? "1" : "0") + ", " +
                           (resume_dir / "state.bin").string() + ")");
+    // So are the fluid equations (runs written before they were recorded are single-phase).
+    const std::string ran_with = rd.contains("barchan/equations") ? rd.get_string("barchan/equations") : "incompressible";
+    if (ran_with != p.equations)
+      throw ld::Error("--set equations", p.equations,
+                      "the equations of the run being resumed (" + ran_with + ", " + (resume_dir / "state.bin").string() + ")");
     // The DEM's and the coupler's whole state (histories, list order, re-sort schedule, the
     // previous field of Du/Dt): the resumed run continues bit-identically.
     grains.load(rd, "dem.");
@@ -655,6 +660,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     ld::io::CheckpointWriter w;
     w.put("barchan/preset", p.preset);
     w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));
+    w.put("barchan/equations", p.equations);
     ld::examples::barchan::save_grains(w, "grains", grains);  // public state, for scripts
     grains.save(w, "dem.");                                   // everything, for --resume
     sim.coupling().save(w);

@@ -172,3 +172,10 @@ summary_number(t_va "${vr}" simulated_time)
 if("${t_va}" STREQUAL "" OR t_va LESS 0.0499)
   message(FATAL_ERROR "the resumed volume-averaged run ended at '${t_va}' s, expected 0.05 s")
 endif()
+# ... and only with the equations it ran with: resuming it single-phase is refused by name.
+execute_process(COMMAND ${EXE} --preset smoke --threads 1 --quiet --resume ${OUT}_va --out ${OUT}_va_single
+                        --set spinup_from=${OUT}/spinup.bin --set t_end=0.05
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "equations")
+  message(FATAL_ERROR "resuming a volume-averaged run with the single-phase equations was not refused (rc ${rc}): ${err}")
+endif()
