@@ -121,6 +121,41 @@ def effects_table(out, reps):
     return s + f"\nMedians of {reps} repetitions, wall time, measured in the same run.\n"
 
 
+AVERAGED_TITLE = "## Fluid equations: the volume-averaged projection's tolerance"
+
+
+def averaged_section(out, reps):
+    """The volume-averaged step (BM_fluid_step_averaged) against the single-phase one, from
+    out/fluid_averaged.json (Google Benchmark JSON of bench/fluid, written by accuracy-cost)."""
+    p = os.path.join(out, "fluid_averaged.json")
+    if not os.path.exists(p):
+        return ""
+    d = json.load(open(p))
+    rows = [b for b in d["benchmarks"] if b.get("aggregate_name", "median") == "median"]
+    base = next((b for b in rows if b["name"].startswith("BM_fluid_step<Les>")), None)
+    if not base:
+        return ""
+    t0 = base["real_time"]
+    s = [AVERAGED_TITLE + "\n",
+         "`lesdem_bench_fluid --benchmark_filter='BM_fluid_step<Les>/64/|step_averaged/64/'` (bench/fluid, run by "
+         f"`scripts/accuracy-cost`, {d['context'].get('date', '')}, {d['context'].get('num_cpus', '?')} CPUs, medians of "
+         f"{reps}): one RK3 step of the 64^3 channel with WALE, single-phase against `equations::VolumeAveraged` with eps "
+         "from the paper's pile (a cone of eps = 0.4, R = 25 mm, 8 mm high) or from a flat bed (eps = 0.4 below 4 mm). "
+         "Error: the mass residual max |div(eps u)| dt / (u_bulk / dx) after the step.\n",
+         "| equations, eps | tolerance | CG iterations per projection | mass residual | ms per step | / single-phase |",
+         "|---|---|---|---|---|---|",
+         f"| single-phase | (direct) | - | - | {t0:.1f} | 1 |"]
+    for b in rows:
+        if not b["name"].startswith("BM_fluid_step_averaged/64/"):
+            continue
+        _, _, tol, shape = b["name"].split("/")[:4]
+        s.append(f"| averaged, {'flat bed' if shape == '1' else 'pile'} | 1e-{tol}{' (default)' if tol == '10' else ''} "
+                 f"| {b['cg_iterations']:.1f} | {b['mass_residual']:.1e} | {b['real_time']:.1f} | {b['real_time'] / t0:.1f} |")
+    s.append("\nA flat bed is solved exactly by the preconditioner (the plane-mean eps); over a local pile each decade of "
+             "tolerance costs 1.5-2 iterations. What this costs in the barchan: docs/validation-barchan.md 4f.\n")
+    return "\n".join(s)
+
+
 FLUID_TITLE = "## Fluid: resolution, SGS model and wall-normal diffusion"
 SGS_NAMES = {"none": "None (coarse DNS)", "smagorinsky": "Smagorinsky (Cs 0.17, van Driest)",
              "smagorinsky-cs0.10": "Smagorinsky (Cs 0.10, van Driest)", "wale": "WALE (Cw 0.325)"}
@@ -309,6 +344,9 @@ def main(tmp, out, md_path, reps):
     fl = fluid_section(out)
     if fl:
         parts.append(fl)
+    av = averaged_section(out, reps)
+    if av:
+        parts.append(av)
     eff = effects_table(out, reps)
     if eff:
         parts.append("\n## The cost of each optional effect\n\nWhat a scene's type leaves out costs nothing: the base "
