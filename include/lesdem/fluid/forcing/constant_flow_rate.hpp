@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Constant flow rate: after every projection the streamwise velocity is shifted uniformly
-// (divergence-free, wall-compatible) so that the bulk velocity equals the target to
-// round-off, as the experiments' pumps do; the shift per unit time is the driving force.
+// (divergence-free, wall-compatible; with the volume-averaged equations just before it,
+// where a uniform shift would not keep div(eps u)) so that the bulk velocity equals the
+// target to round-off, as the experiments' pumps do; the shift per unit time is the driving force.
 #pragma once
 #include <cmath>
 
