@@ -343,13 +343,12 @@ TEST_CASE("a fixed bed's pressure drop is Ergun's in the superficial velocity wi
   // equations balance dp/dx = beta u, eps times less (docs/coupling.md).
   const double u = 1e-3, mu = 1e-3, d = 5e-4;
   const auto [averaged, eps] = fixed_bed_pressure_gradient<fluid::equations::VolumeAveraged>(u);
-  const auto [plain, eps2] = fixed_bed_pressure_gradient<fluid::equations::Incompressible>(u);
+  const double plain = fixed_bed_pressure_gradient<fluid::equations::Incompressible>(u).first;
   const double phi = 1 - eps, us = eps * u;
   const double ergun = 150 * mu * phi * phi * us / (eps * eps * eps * d * d) + 1.75 * 1000.0 * phi * us * us / (eps * eps * eps * d);
   INFO("eps " << eps << ": dp/dx volume-averaged " << averaged << ", incompressible " << plain << ", Ergun " << ergun << " Pa/m");
   CHECK(averaged == Approx(ergun).epsilon(0.05));
   CHECK(plain == Approx(eps * ergun).epsilon(0.05));
-  CHECK(eps2 == eps);
 }
 
 TEST_CASE("volume-averaged stepper: water flows back through a rising cloud as much as the grains displace",

@@ -83,11 +83,10 @@ TEST_CASE("FFT-tridiagonal solver with y-dependent weights is exact for div(w(y)
   for (int k = 0; k < 10; ++k)
     for (int j = 0; j < 24; ++j)
       for (int i = 0; i < 12; ++i) phi(i, j, k) = laplacian(g, exact, i, j, k, &wc, &wf);
-  plain = phi;
   poisson::FftTridiagonal<> solver(g);
-  solver.solve_weighted(plain);  // no weights set yet: the Laplacian's inverse
+  solver.solve_weighted(phi, plain);  // no weights set yet: the Laplacian's inverse (rhs kept)
   solver.set_row_weights(wc, wf);
-  solver.solve_weighted(phi);
+  solver.solve_weighted(phi, phi);
   const double err = gauge_error(phi, exact, 24);
   INFO("max relative error " << err);
   CHECK(err < 1e-11);

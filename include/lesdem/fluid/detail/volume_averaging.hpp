@@ -277,8 +277,7 @@ class VolumeAveraging {
   // iterations over a pile whose surface is a cell or two thick.)
   template <class Poisson>
   void precondition(const Metrics&, Poisson& poisson, Field& z) {
-    z = r_;
-    poisson.solve_weighted(z);
+    poisson.solve_weighted(r_, z);
   }
   // Volume-weighted sum of a b (or of a alone when `plain_a`) over interior cells, / (dx dz).
   double sum(const Metrics& m, const Field& a, const Field& b, bool plain_a = false) const {

@@ -66,7 +66,7 @@ class FftTridiagonal {
   /// Solves L phi = rhs. On entry the interior of `phi` holds rhs (1/m^2 times phi's
   /// unit); on exit the solution (gauge: the plane mean of phi in the first cell row is 0).
   /// Ghosts are not touched.
-  void solve(Field& phi) { solve_with(plain_, phi); }
+  void solve(Field& phi) { solve_with(plain_, phi, phi); }
 
   /// Row weights for solve_weighted(): the operator div(w grad phi) with w = centre[j] in x
   /// and z on row j and w = face[j] across face j in y (ny and ny + 1 values, > 0; the wall
@@ -78,8 +78,10 @@ class FftTridiagonal {
                   std::to_string(ny_) + ", " + std::to_string(ny_ + 1) + " (rows, faces)");
     factorise(weighted_, centre, face);
   }
-  /// Solves div(w grad phi) = rhs with the weights of set_row_weights (all 1 before): as solve().
-  void solve_weighted(Field& phi) { solve_with(weighted_.a.empty() ? plain_ : weighted_, phi); }
+  /// Solves div(w grad phi) = rhs with the weights of set_row_weights (all 1 before): the
+  /// interior of `rhs` in, the solution into the interior of `phi` (may be the same field;
+  /// ghosts untouched), gauge as solve().
+  void solve_weighted(const Field& rhs, Field& phi) { solve_with(weighted_.a.empty() ? plain_ : weighted_, rhs, phi); }
 
   // The three parts of solve(), public for benchmarks (the FFT share of a solve).
   /// Step 1 of solve(): an (x, z) plane FFT of phi at every j, into the spectral buffer.
@@ -119,11 +121,11 @@ class FftTridiagonal {
   struct Factors {
     std::vector<double> a, cp, inv;
   };
-  void solve_with(const Factors& f, Field& phi) {
+  void solve_with(const Factors& f, const Field& rhs, Field& phi) {
     if (max_threads() > threads_)
       throw Error("threads for the pressure solver", std::to_string(max_threads()),
                   "<= " + std::to_string(threads_) + " (the count it was built for)");
-    forward(phi);
+    forward(rhs);
     tridiagonal(f);
     backward(phi);
   }
