@@ -51,6 +51,7 @@ struct Params {
   double d = 0.5e-3, rho_p = 2500.0, youngs = 5e6, poisson = 0.45, restitution = 0.1, friction = 0.6;
   double rolling = 0.05;  // mu_r of rolling::ConstantTorque (0 = none)
   double wall_friction = -1.0;  // grain-floor/lid/inlet Coulomb mu; < 0 = friction (the paper: one mu)
+  double wall_rolling = -1.0;   // grain-floor/lid/inlet mu_r; < 0 = rolling
   std::string equations = "incompressible";  // or "volume-averaged" (eps in the fluid equations)
   double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
@@ -146,7 +147,8 @@ Params make_preset(const ld::io::CommandLine& cl) {
   D("lx", p.lx), D("ly", p.ly), D("lz", p.lz), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz);
   D("expansion_ratio", p.expansion_ratio), D("first_cell", p.first_cell), D("u_bulk", p.u_bulk);
   D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
-  D("rolling", p.rolling), D("friction", p.friction), D("wall_friction", p.wall_friction), D("restitution", p.restitution), D("youngs", p.youngs);
+  D("rolling", p.rolling), D("friction", p.friction), D("wall_friction", p.wall_friction), D("wall_rolling", p.wall_rolling);
+  D("restitution", p.restitution), D("youngs", p.youngs);
   D("d_spread", p.d_spread), D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
   D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
   D("flux_interval", p.flux_interval), D("vtk_dt", p.vtk_dt), D("vtk_fluid_dt", p.vtk_fluid_dt), D("bed_bin", p.bed_bin);
@@ -250,7 +252,7 @@ Grains make_grains(const Params& p) {
   ld::dem::contact::HertzMindlin law;
   law.youngs_modulus = p.youngs, law.poisson_ratio = p.poisson, law.restitution = p.restitution, law.friction = p.friction;
   law.wall_friction = p.wall_friction;
-  return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling});
+  return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, p.wall_rolling});
 }
 
 template <class F = Fluid>
@@ -1086,7 +1088,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   params.set("lx", p.lx).set("ly", p.ly).set("lz", p.lz).set("nx", p.nx).set("ny", p.ny).set("nz", p.nz);
   params.set("expansion_ratio", p.expansion_ratio).set("first_cell", p.first_cell).set("u_bulk", p.u_bulk);
   params.set("d", p.d).set("rho_p", p.rho_p).set("youngs", p.youngs).set("poisson", p.poisson);
-  params.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction).set("rolling", p.rolling).set("dem_dt", p.dem_dt);
+  params.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction).set("rolling", p.rolling).set("wall_rolling", p.wall_rolling).set("dem_dt", p.dem_dt);
   params.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
   params.set("t_spinup", p.t_spinup).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
   params.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
@@ -1162,7 +1164,7 @@ int main(int argc, char** argv) {
       argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
       preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
-      "  rolling friction wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
+      "  rolling wall_rolling friction wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate equations\n",
       [](const ld::io::CommandLine& cl) {

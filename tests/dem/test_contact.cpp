@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Contact physics of the DEM engine against analytic results: Hertz impact (duration,
 // maximum overlap and force), realised restitution, Coulomb sliding on an incline, sliding
-// to rolling at 5/7 v0, energy conservation, and the particle store's invariants.
+// to rolling at 5/7 v0, rolling resistance (deceleration 5/7 mu_r g), energy conservation, and
+// the particle store's invariants.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "lesdem/dem.hpp"
@@ -274,6 +276,46 @@ TEST_CASE("A sliding sphere starts rolling without slip at 5/7 of its speed", "[
   INFO("v = " << v << " (5/7 v0 = " << 5.0 / 7.0 * v0 << "), R w = " << -w * kRadius);
   CHECK(v == Approx(5.0 / 7.0 * v0).epsilon(0.01));
   CHECK(-w * kRadius == Approx(v).epsilon(0.01));  // no slip: v = -w R
+}
+
+TEST_CASE("Constant rolling resistance decelerates a rolling sphere at 5/7 mu_r g, per contact kind", "[dem][contact][rolling]") {
+  // Rolling without slip under a resisting torque mu_r R m g: m a = -f, I a / R = f R - mu_r R m g,
+  // so a = mu_r g / (1 + I / (m R^2)) = 5/7 mu_r g until the sphere stops, then it stays at rest
+  // (the torque is capped so it never reverses the rotation). The floor is a wall contact, so
+  // wall_coefficient, when set, replaces the grain-grain coefficient.
+  struct Case {
+    double coefficient, wall_coefficient, expected_mu_r;
+  };
+  const auto c = GENERATE(Case{0.1, -1.0, 0.1}, Case{0.1, 0.02, 0.02}, Case{0.0, 0.1, 0.1});
+  dem::contact::HertzMindlin law;
+  law.friction = 0.6;  // > 5/7 mu_r: no slip
+  law.restitution = 0.3;
+  dem::SystemConfig cfg;
+  cfg.walls.push_back(dem::PlaneWall::floor(0.0));
+  dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque> s(law, cfg, dem::rolling::ConstantTorque{c.coefficient, c.wall_coefficient});
+  s.add_grain(Vec3(0, kRadius, 0), kRadius, kDensity);
+  const double dt = 2e-6, g = 9.81, v0 = 0.05;
+  for (int k = 0; k < 5000; ++k) s.step(dt);  // rest on the floor
+  auto& p = s.particles();
+  p.get<Velocity>(0) = Vec3(v0, 0, 0);
+  p.get<dem::field::Omega>(0) = Vec3(0, 0, -v0 / kRadius);  // rolling without slip
+  const double t1 = 0.04;
+  for (int k = 0; k < static_cast<int>(t1 / dt); ++k) s.step(dt);
+  const double a = 5.0 / 7.0 * c.expected_mu_r * g, v_expected = std::max(0.0, v0 - a * t1);
+  INFO("mu_r " << c.coefficient << ", wall " << c.wall_coefficient << ": v(40 ms) = " << p.get<Velocity>(0).x() << ", expected " << v_expected);
+  CHECK(p.get<Velocity>(0).x() == Approx(v_expected).epsilon(0.02).margin(1e-4));
+  CHECK(-p.get<dem::field::Omega>(0).z() * kRadius == Approx(p.get<Velocity>(0).x()).epsilon(0.02).margin(1e-4));
+  const double t_stop = v0 / a;
+  for (int k = 0; k < static_cast<int>((1.3 * t_stop - t1) / dt); ++k) s.step(dt);  // past the stop
+  CHECK(std::abs(p.get<Velocity>(0).x()) < 1e-4);
+  CHECK(std::abs(p.get<dem::field::Omega>(0).z() * kRadius) < 1e-4);
+}
+
+TEST_CASE("Rolling resistance refuses a negative or NaN coefficient by name", "[dem][contact][rolling][errors]") {
+  CHECK_THROWS_WITH(dem::rolling::ConstantTorque{-0.1}.validated(), Catch::Contains("dem.rolling.coefficient"));
+  CHECK_THROWS_WITH((dem::rolling::ConstantTorque{0.1, std::nan("")}.validated()), Catch::Contains("dem.rolling.wall_coefficient"));
+  CHECK_THROWS_WITH((dem::rolling::ConstantTorque{0.1, std::numeric_limits<double>::infinity()}.validated()), Catch::Contains("dem.rolling.wall_coefficient"));
+  CHECK_NOTHROW((dem::rolling::ConstantTorque{0.1, -1.0}.validated()));  // < 0: same as coefficient
 }
 
 TEST_CASE("Energy is conserved with e = 1 and no friction", "[dem][contact][energy]") {

@@ -16,14 +16,19 @@ namespace lesdem::dem::rolling {
 struct ConstantTorque {
   using category = rolling_resistance_tag;
   static constexpr bool enabled = true;  ///< evaluated in the contact kernel
-  double coefficient = 0.1;  ///< mu_r (dimensionless), >= 0
+  double coefficient = 0.1;        ///< mu_r (dimensionless), >= 0 (grain-grain, and grain-wall unless wall_coefficient >= 0)
+  double wall_coefficient = -1.0;  ///< grain-wall mu_r, >= 0; < 0 (default) = coefficient
 
-  /// A copy after checking coefficient >= 0 (throws lesdem::Error).
+  /// A copy after checking coefficient >= 0 and wall_coefficient >= 0 or < 0 (not NaN)
+  /// (throws lesdem::Error).
   ConstantTorque validated() const {
     require_non_negative("dem.rolling.coefficient", coefficient);
+    if (!(wall_coefficient < 0.0)) require_non_negative("dem.rolling.wall_coefficient", wall_coefficient);  // < 0: same as coefficient
     return *this;
   }
-  /// Torque on grain i, N m: -min(mu_r R* |F_n|, cap) w_r / |w_r|.
+  /// The mu_r of this contact: wall_coefficient on a wall when it is set, else coefficient.
+  double coefficient_for(const ContactPoint& cp) const { return cp.wall && wall_coefficient >= 0.0 ? wall_coefficient : coefficient; }
+  /// Torque on grain i, N m: -min(mu_r R* |F_n|, cap) w_r / |w_r| (mu_r = coefficient_for(cp)).
   /// \param cp the contact (normal, effective radius R*, time step)
   /// \param fn normal force magnitude, N
   /// \param omega_rel w_i - w_j (w_i for a wall), rad/s
@@ -33,7 +38,7 @@ struct ConstantTorque {
     const double w = wr.norm();
     if (w == 0.0) return Vec3::Zero();
     const double cap = w / (cp.dt * inv_inertia_sum);
-    const double t = std::min(coefficient * cp.r_eff * std::abs(fn), cap);
+    const double t = std::min(coefficient_for(cp) * cp.r_eff * std::abs(fn), cap);
     return (-t / w) * wr;
   }
 };
