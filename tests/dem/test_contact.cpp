@@ -311,6 +311,38 @@ TEST_CASE("Constant rolling resistance decelerates a rolling sphere at 5/7 mu_r 
   CHECK(std::abs(p.get<dem::field::Omega>(0).z() * kRadius) < 1e-4);
 }
 
+namespace {
+/// A horizontal force on every grain's centre (a stand-in for the flow's drag).
+struct HorizontalPush {
+  static constexpr bool has_force = true, has_drag = false, has_added_mass = false;
+  double f = 0.0;  ///< N
+  Vec3 force(std::size_t) const { return Vec3(f, 0, 0); }
+};
+}  // namespace
+
+TEST_CASE("A grain on the floor pushed at its centre rolls only above mu_r of its weight", "[dem][contact][rolling]") {
+  // Torque balance about the contact point: F R > mu_r R N starts rolling; then
+  // a = (F - mu_r N) / (m + I / R^2) = (F - mu_r N) / (1.4 m). Below the threshold the
+  // grain stays put. This sets how strong a flow must be to roll a grain off a smooth floor.
+  const double mu_r = 0.05, g = 9.81;
+  const double ratio = GENERATE(0.8, 1.5, 3.0);  // F / (mu_r m g)
+  dem::contact::HertzMindlin law;
+  law.restitution = 0.3;
+  dem::SystemConfig cfg;
+  cfg.walls.push_back(dem::PlaneWall::floor(0.0));
+  dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque> s(law, cfg, dem::rolling::ConstantTorque{0.5, mu_r});
+  s.add_grain(Vec3(0, kRadius, 0), kRadius, kDensity);
+  const double dt = 2e-6, m = grain_mass();
+  dem::NoExternal none;
+  for (int k = 0; k < 5000; ++k) s.step(dt, none);  // rest on the floor
+  HorizontalPush push{ratio * mu_r * m * g};
+  const double t = 0.02;
+  for (int k = 0; k < static_cast<int>(t / dt); ++k) s.step(dt, push);
+  const double a = std::max(0.0, (push.f - mu_r * m * g) / (1.4 * m));
+  INFO("F / (mu_r m g) = " << ratio << ": v = " << s.particles().get<Velocity>(0).x() << ", expected " << a * t);
+  CHECK(s.particles().get<Velocity>(0).x() == Approx(a * t).epsilon(0.02).margin(1e-5));
+}
+
 TEST_CASE("Rolling resistance refuses a negative or NaN coefficient by name", "[dem][contact][rolling][errors]") {
   CHECK_THROWS_WITH(dem::rolling::ConstantTorque{-0.1}.validated(), Catch::Contains("dem.rolling.coefficient"));
   CHECK_THROWS_WITH((dem::rolling::ConstantTorque{0.1, std::nan("")}.validated()), Catch::Contains("dem.rolling.wall_coefficient"));
