@@ -463,6 +463,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   topt.stable_margin = p.bed_bin;
   topt.stable_window = 5;
   topt.stable_min_tc = 0.5;  // a shape held for less than half its t_c is not called stable
+  topt.stable_requires_horns = true;  // a hornless sheet is not a stable barchan
+  topt.stable_volume = true;          // nor a dune that keeps L and W while it loses its mass
   ld::analysis::DuneTracker tracker(topt);
   std::vector<double> planes;
   for (double f : {-0.5, 0.0, 0.5, 1.0}) planes.push_back(p.pile_x + f * p.pile_radius);

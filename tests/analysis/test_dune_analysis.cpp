@@ -332,6 +332,47 @@ TEST_CASE("dune tracker: stability band with a measurement margin and a running 
   CHECK_THROWS_WITH(DuneTracker(bad), Catch::Contains("stable_min_tc"));
 }
 
+TEST_CASE("dune tracker: a dissolving sheet is not a stable barchan when horns and volume are required",
+          "[analysis][dune][tracker]") {
+  // L and W constant from t = 10 on; `horned`: horns from t = 5, 4 mm from t = 8;
+  // the footprint volume falls from 10 to 2 (x 1e-7 m^3) linearly over t = 10 ... 60 when
+  // `dissolving`, else it stays at 10. One sample per second, C = 1 mm/s.
+  auto series = [](DuneTrackerOptions opt, bool horned, bool dissolving) {
+    DuneTracker tr(opt);
+    for (int i = 0; i <= 60; ++i) {
+      const double t = i, g = std::min(t / 10.0, 1.0);
+      DuneSample s;
+      s.t = t, s.found = true, s.xc = 1e-3 * t;
+      s.length = 1e-3 * (20 + 10.5 * g), s.width = 1e-3 * (25 + 10 * g);
+      s.horn_length = horned ? 4e-3 * std::min(t / 8.0, 1.0) : 0.0;  // in its band from t = 7.2
+      s.horns = horned && t >= 5;
+      s.volume = 1e-7 * (dissolving ? 10.0 - 8.0 * std::max(0.0, t - 10) / 50 : 10.0);
+      tr.add(s);
+    }
+    return tr;
+  };
+  DuneTrackerOptions plain;
+  // The plain rule tests L, W (and L_h where the final window has horns) only: a hornless,
+  // dissolving sheet of constant L and W is "stable" from t = 8 (L = 20 + 1.05 t mm enters
+  // its 10 % band of 30.5 mm at t = 7.1, W = 25 + t at 6.5).
+  const auto sheet = series(plain, false, true).timescales();
+  REQUIRE(sheet.stable);
+  CHECK(sheet.t_stable == Approx(8.0));
+  DuneTrackerOptions horns = plain;
+  horns.stable_requires_horns = true;
+  CHECK_FALSE(series(horns, false, true).timescales().stable);
+  CHECK_FALSE(series(horns, false, false).timescales().stable);  // no horns, whatever the volume
+  CHECK(series(horns, true, true).timescales().stable);         // horns, volume not tested
+  DuneTrackerOptions both = horns;
+  both.stable_volume = true;
+  // Final window t = 48 ... 60: mean volume 10 - 8 (44 / 50) = 2.96 but 2.0 at t = 60, outside
+  // its 10 % band: a steadily dissolving dune never fits, however long it keeps L, W, L_h.
+  CHECK_FALSE(series(both, true, true).timescales().stable);
+  const auto kept = series(both, true, false).timescales();  // a barchan keeping its mass
+  REQUIRE(kept.stable);
+  CHECK(kept.t_stable == Approx(8.0));
+}
+
 TEST_CASE("plane flux counter counts crossings exactly, with removal at the outlet",
           "[analysis][flux]") {
   // Grains move at constant velocity (both directions); frames every 0.05 s; ids are

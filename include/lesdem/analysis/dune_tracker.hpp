@@ -67,6 +67,12 @@ struct DuneTrackerOptions {
   /// shrinking dune holds L, W and L_h for a while before it falls apart, and the paper's
   /// stable barchans keep their shape from 2.5 t_c to the end of the run.
   double stable_min_tc = 0.0;
+  /// A final window without horns is not a stable shape (default false: any shape may be):
+  /// a barchan's shape has horns, and a dissolving sheet can hold its L and W for a while.
+  bool stable_requires_horns = false;
+  /// The footprint volume must stay within the same relative band of its final mean too
+  /// (default false): a dune that keeps L and W while it loses its mass is not stable.
+  bool stable_volume = false;
   /// Final values: means over the last `final_fraction` of the samples (default 0.2), and
   /// at least `final_samples` (default 3) samples.
   double final_fraction = 0.2;
@@ -165,24 +171,26 @@ class DuneTracker {
                     static_cast<std::size_t>(std::ceil(opt_.final_fraction * static_cast<double>(n)))));
     const std::size_t f0 = n - nf;  // first sample of the final window
     const std::vector<DuneSample> sm = smoothed();
-    double lf = 0, wf = 0, hf = 0;
+    double lf = 0, wf = 0, hf = 0, vf = 0;
     bool horns_final = true;
     for (std::size_t i = f0; i < n; ++i) {
-      lf += samples_[i].length, wf += samples_[i].width, hf += samples_[i].horn_length;
+      lf += samples_[i].length, wf += samples_[i].width, hf += samples_[i].horn_length, vf += samples_[i].volume;
       horns_final = horns_final && sm[i].horns;
     }
-    lf /= static_cast<double>(nf), wf /= static_cast<double>(nf), hf /= static_cast<double>(nf);
+    lf /= static_cast<double>(nf), wf /= static_cast<double>(nf), hf /= static_cast<double>(nf), vf /= static_cast<double>(nf);
     const double tol = opt_.stable_tolerance, margin = opt_.stable_margin;
     auto near = [&](double v, double ref) { return std::abs(v - ref) <= tol * ref + margin; };
     auto within = [&](const DuneSample& s) {
       bool ok = s.found && near(s.length, lf) && near(s.width, wf);
       if (horns_final) ok = ok && s.horns && near(s.horn_length, hf);
+      if (opt_.stable_volume) ok = ok && std::abs(s.volume - vf) <= tol * vf;
       return ok;
     };
     // Earliest j such that every (smoothed) sample from j on is within the band; the whole
     // final window must be, else the shape is still changing.
     std::size_t j = n;
-    while (j > 0 && within(sm[j - 1])) --j;
+    if (horns_final || !opt_.stable_requires_horns)
+      while (j > 0 && within(sm[j - 1])) --j;
     r = derive(r, j <= f0 ? j : n, f0);
     // Too short a stretch (in its own t_c) is not a stable shape: derived again without it.
     if (r.stable && opt_.stable_min_tc > 0 && !(samples_.back().t - r.t_stable >= opt_.stable_min_tc * r.t_c))
