@@ -7,7 +7,8 @@
 // pile (a cone of eps = 0.4, R = 25 mm, 8 mm high, smooth edge), at pressure tolerances
 // 1e-6 ... 1e-12 (second argument: -log10 tol), or over a flat bed of eps = 0.4, 4 mm deep
 // (third argument 1): its cost beside BM_fluid_step<Les>, with the CG iterations and the mass
-// residual max |div(eps u)| dt / (u_bulk / dx) it leaves.
+// residual max |div(eps u)| dt / (u_bulk / dx) it leaves. BM_fluid_poisson_planner: the
+// pressure solve with FFTW's ESTIMATE (default) against its MEASURE planning.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -65,6 +66,26 @@ static void BM_fluid_fft(benchmark::State& state) {
   }
   counters(state, g);
 }
+
+#if defined(LESDEM_HAS_FFTW3)
+// The pressure solve with FFTW plans made by FFTW_ESTIMATE (second argument 0, the default:
+// the same plan in every process, so runs repeat bit for bit) or FFTW_MEASURE (1: timed
+// planning, whose choice, and so the last bits of the result, can change from run to run).
+static void BM_fluid_poisson_planner(benchmark::State& state) {
+  const Geo g = make_grid(static_cast<int>(state.range(0)));
+  lesdem::fluid::poisson::FftTridiagonal<lesdem::fluid::poisson::Fftw> solver(g, lesdem::fluid::poisson::Fftw{state.range(1) != 0});
+  lesdem::fluid::Field p(g.nx(), g.ny(), g.nz(), lesdem::fluid::Staggering::centre);
+  for (int k = 0; k < g.nz(); ++k)
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = 0; i < g.nx(); ++i) p(i, j, k) = std::sin(0.1 * i + 0.2 * j) * std::cos(0.3 * k);
+  for (auto _ : state) {
+    solver.solve(p);
+    benchmark::ClobberMemory();
+  }
+  counters(state, g);
+}
+BENCHMARK(BM_fluid_poisson_planner)->ArgsProduct({{48, 64, 150}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 
 static void BM_fluid_rhs(benchmark::State& state) {
   auto f = make_flow<Dns>(static_cast<int>(state.range(0)));

@@ -68,6 +68,13 @@ inline void require_non_negative(std::string_view parameter, double value) {
     throw Error(parameter, detail::to_text(value), ">= 0, finite");
 }
 
+/// Throws unless value < 0 (the "not set" of an optional coefficient) or value >= 0 and
+/// finite: NaN and +inf are refused.
+inline void require_unset_or_non_negative(std::string_view parameter, double value) {
+  if (!(value < 0.0) && !(value >= 0.0 && std::isfinite(value)))
+    throw Error(parameter, detail::to_text(value), "< 0 (not set) or >= 0, finite");
+}
+
 /// Interval bounds: true = closed at that end.
 struct Bounds {
   bool lower_closed = true;  ///< lower end included (`[`); default true

@@ -26,6 +26,11 @@ struct ContactPoint {
   bool wall = false;      ///< grain-wall contact (the law uses its wall material)
 };
 
+/// A coefficient a grain-wall contact may have apart from grain-grain ones (the wall's
+/// material): `wall` on a wall contact when it is set (>= 0), else `grain` (one material,
+/// the default). Contact laws' wall_friction and rolling resistance's wall_coefficient.
+inline double grain_or_wall(const ContactPoint& cp, double grain, double wall) { return cp.wall && wall >= 0.0 ? wall : grain; }
+
 /// What a law returns: the scalar normal force on i along `normal` (N, > 0 repulsive) and
 /// the tangential force on i (N). The system applies -(...) to j and forms the torques.
 struct ContactForce {

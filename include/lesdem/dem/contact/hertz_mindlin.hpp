@@ -100,7 +100,7 @@ struct HertzMindlin {
   HertzMindlin validated() const {
     detail::validate_hertz_material(youngs_modulus, poisson_ratio, wall_youngs_modulus, wall_poisson_ratio, restitution);
     require_non_negative("dem.contact.friction", friction);
-    if (!(wall_friction < 0.0)) require_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
+    require_unset_or_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
     HertzMindlin c = *this;
     const bool same = wall_youngs_modulus == 0.0;
     c.normal.setup(youngs_modulus, poisson_ratio, same ? youngs_modulus : wall_youngs_modulus,
@@ -116,7 +116,7 @@ struct HertzMindlin {
     const int k = cp.wall ? 1 : 0;
     const double kt = 8.0 * normal.g_eff[k] * sq;
     const double gt = gn * normal.gt_ratio[k];
-    return {fn, detail::tangential_force(h, cp, kt, gt, detail::coulomb_coefficient(cp, friction, wall_friction), fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, grain_or_wall(cp, friction, wall_friction), fn)};
   }
 
   /// E* of a grain-grain (wall = false) or grain-wall pair, Pa.

@@ -37,7 +37,7 @@ struct LinearSpringDashpot {
     require_non_negative("dem.contact.tangential_stiffness_ratio", tangential_stiffness_ratio);
     require_in_range("dem.contact.restitution", restitution, 0.0, 1.0, {false, true});
     require_non_negative("dem.contact.friction", friction);
-    if (!(wall_friction < 0.0)) require_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
+    require_unset_or_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
     LinearSpringDashpot c = *this;
     c.tangential_damping = -2.0 * lesdem::dem::detail::restitution_beta(restitution);
     if (restitution_model == RestitutionModel::liggghts) {
@@ -58,7 +58,7 @@ struct LinearSpringDashpot {
     if (!attraction && fn < 0.0) fn = 0.0;
     const double kt = tangential_stiffness_ratio * kn;
     const double gt = tangential_damping * std::sqrt(cp.m_eff * kt);
-    return {fn, detail::tangential_force(h, cp, kt, gt, detail::coulomb_coefficient(cp, friction, wall_friction), fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, grain_or_wall(cp, friction, wall_friction), fn)};
   }
 
   /// Undamped contact duration t_c = pi sqrt(m*/k_n) of two equal grains (m* = m/2), or the

@@ -21,12 +21,6 @@ struct TangentialSpring {
 static_assert(ContactHistory<TangentialSpring>);
 
 namespace detail {
-/// The Coulomb coefficient of a contact: the law's grain-wall one where it sets one (>= 0),
-/// else its grain-grain one (one material, the default).
-inline double coulomb_coefficient(const ContactPoint& cp, double friction, double wall_friction) {
-  return cp.wall && wall_friction >= 0.0 ? wall_friction : friction;
-}
-
 /// Updates the spring and returns the tangential force on i:
 /// F_t = -k_t xi - gamma_t v_t, and |k_t xi| <= mu |F_n| (sliding: F_t = -mu |F_n| xi/|xi|,
 /// no damping, xi rescaled), exactly as LIGGGHTS' tangential_model_history.

@@ -23,12 +23,11 @@ struct ConstantTorque {
   /// (throws lesdem::Error).
   ConstantTorque validated() const {
     require_non_negative("dem.rolling.coefficient", coefficient);
-    if (!(wall_coefficient < 0.0)) require_non_negative("dem.rolling.wall_coefficient", wall_coefficient);  // < 0: same as coefficient
+    require_unset_or_non_negative("dem.rolling.wall_coefficient", wall_coefficient);  // < 0: same as coefficient
     return *this;
   }
-  /// The mu_r of this contact: wall_coefficient on a wall when it is set, else coefficient.
-  double coefficient_for(const ContactPoint& cp) const { return cp.wall && wall_coefficient >= 0.0 ? wall_coefficient : coefficient; }
-  /// Torque on grain i, N m: -min(mu_r R* |F_n|, cap) w_r / |w_r| (mu_r = coefficient_for(cp)).
+  /// Torque on grain i, N m: -min(mu_r R* |F_n|, cap) w_r / |w_r| (mu_r: wall_coefficient on a
+  /// wall when it is set, else coefficient).
   /// \param cp the contact (normal, effective radius R*, time step)
   /// \param fn normal force magnitude, N
   /// \param omega_rel w_i - w_j (w_i for a wall), rad/s
@@ -38,7 +37,7 @@ struct ConstantTorque {
     const double w = wr.norm();
     if (w == 0.0) return Vec3::Zero();
     const double cap = w / (cp.dt * inv_inertia_sum);
-    const double t = std::min(coefficient_for(cp) * cp.r_eff * std::abs(fn), cap);
+    const double t = std::min(grain_or_wall(cp, coefficient, wall_coefficient) * cp.r_eff * std::abs(fn), cap);
     return (-t / w) * wr;
   }
 };

@@ -26,8 +26,12 @@ inline std::mutex& fftw_planner_mutex() {
 /// FFTW3 plane transforms.
 struct Fftw {
   using category = fft_backend_tag;
-  /// true: FFTW_MEASURE (slower planning, faster transforms); false: FFTW_ESTIMATE.
-  bool measure = true;
+  /// false (default): FFTW_ESTIMATE, the same plan in every process, so a run repeats bit
+  /// for bit. true: FFTW_MEASURE, plans chosen by timing, 5-25 % faster transforms, but the
+  /// choice (and with it the last bits of every solve) can change from run to run with the
+  /// machine's load, and a chaotic coupled run then diverges (bench/fluid:
+  /// BM_fluid_poisson_planner).
+  bool measure = false;
 
   /// FFTW plans of one plane size (FFTW_UNALIGNED; planning is serialised by a mutex).
   class Plan {
