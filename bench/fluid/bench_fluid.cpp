@@ -33,6 +33,14 @@ void counters(benchmark::State& state, const Geo& g) {
   state.counters["cells/s"] = benchmark::Counter(static_cast<double>(g.cells()), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["threads"] = lesdem::max_threads();
 }
+/// A smooth cell-centred field, the right-hand side the pressure-solve benchmarks invert.
+lesdem::fluid::Field smooth_field(const Geo& g) {
+  lesdem::fluid::Field p(g.nx(), g.ny(), g.nz(), lesdem::fluid::Staggering::centre);
+  for (int k = 0; k < g.nz(); ++k)
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = 0; i < g.nx(); ++i) p(i, j, k) = std::sin(0.1 * i + 0.2 * j) * std::cos(0.3 * k);
+  return p;
+}
 template <class Flow>
 Flow make_flow(int n) {
   Flow f(make_grid(n), lesdem::fluid::FluidProperties{});
@@ -44,10 +52,7 @@ Flow make_flow(int n) {
 static void BM_fluid_poisson(benchmark::State& state) {
   const Geo g = make_grid(static_cast<int>(state.range(0)));
   lesdem::fluid::poisson::FftTridiagonal<> solver(g);
-  lesdem::fluid::Field p(g.nx(), g.ny(), g.nz(), lesdem::fluid::Staggering::centre);
-  for (int k = 0; k < g.nz(); ++k)
-    for (int j = 0; j < g.ny(); ++j)
-      for (int i = 0; i < g.nx(); ++i) p(i, j, k) = std::sin(0.1 * i + 0.2 * j) * std::cos(0.3 * k);
+  lesdem::fluid::Field p = smooth_field(g);
   for (auto _ : state) {
     solver.solve(p);
     benchmark::ClobberMemory();
@@ -74,17 +79,14 @@ static void BM_fluid_fft(benchmark::State& state) {
 static void BM_fluid_poisson_planner(benchmark::State& state) {
   const Geo g = make_grid(static_cast<int>(state.range(0)));
   lesdem::fluid::poisson::FftTridiagonal<lesdem::fluid::poisson::Fftw> solver(g, lesdem::fluid::poisson::Fftw{state.range(1) != 0});
-  lesdem::fluid::Field p(g.nx(), g.ny(), g.nz(), lesdem::fluid::Staggering::centre);
-  for (int k = 0; k < g.nz(); ++k)
-    for (int j = 0; j < g.ny(); ++j)
-      for (int i = 0; i < g.nx(); ++i) p(i, j, k) = std::sin(0.1 * i + 0.2 * j) * std::cos(0.3 * k);
+  lesdem::fluid::Field p = smooth_field(g);
   for (auto _ : state) {
     solver.solve(p);
     benchmark::ClobberMemory();
   }
   counters(state, g);
 }
-BENCHMARK(BM_fluid_poisson_planner)->ArgsProduct({{48, 64, 150}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_fluid_poisson_planner)->ArgsProduct({{16, 48, 64, 150}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
 
 static void BM_fluid_rhs(benchmark::State& state) {
