@@ -261,24 +261,35 @@ TEST_CASE("dune tracker: celerity, t_c, horn appearance and stabilisation of a g
   CHECK_THROWS_AS(tracker.add(DuneSample{}), lesdem::Error);  // time must increase
 }
 
+namespace {
+/// A tracker fed one synthetic sample per second for t = 0 ... 60 s, moving at 1 mm/s;
+/// shape(i, sample) sets the geometry of sample i.
+template <class Shape>
+DuneTracker track_each_second(DuneTrackerOptions opt, Shape&& shape) {
+  DuneTracker tr(opt);
+  for (int i = 0; i <= 60; ++i) {
+    DuneSample s;
+    s.t = i, s.found = true, s.xc = 1e-3 * i;
+    shape(i, s);
+    tr.add(s);
+  }
+  return tr;
+}
+}  // namespace
+
 TEST_CASE("dune tracker: stability band with a measurement margin and a running window",
           "[analysis][dune][tracker]") {
   // L, W grow until t = 20, L_h from t = 10 to 20, then all stay; one sample per second.
   // `noise`: L_h flips by +-1 mm (one 1 mm bed bin) each sample on the plateau; `flicker`:
   // horns undetected in every sixth plateau sample.
   auto series = [](DuneTrackerOptions opt, bool noise, bool flicker) {
-    DuneTracker tr(opt);
-    for (int i = 0; i <= 60; ++i) {
+    return track_each_second(opt, [&](int i, DuneSample& s) {
       const double t = i, g = std::min(t / 20.0, 1.0);
-      DuneSample s;
-      s.t = t, s.found = true, s.xc = 1e-3 * t;
       s.length = 1e-3 * (20 + 11 * g), s.width = 1e-3 * (25 + 10 * g);
       s.horn_length = t < 10 ? 0.0 : 4e-3 * std::min((t - 10) / 10, 1.0);
       if (noise && t >= 20) s.horn_length += (i % 2 == 0 ? 1e-3 : -1e-3);
       s.horns = s.horn_length > 0.5e-3 && !(flicker && t >= 20 && i % 6 == 0);
-      tr.add(s);
-    }
-    return tr;
+    });
   };
   DuneTrackerOptions strict;
   // A 10 % band on a 4 mm horn is 0.4 mm: a one-bin flip never fits it.
@@ -338,18 +349,13 @@ TEST_CASE("dune tracker: a dissolving sheet is not a stable barchan when horns a
   // the footprint volume falls from 10 to 2 (x 1e-7 m^3) linearly over t = 10 ... 60 when
   // `dissolving`, else it stays at 10. One sample per second, C = 1 mm/s.
   auto series = [](DuneTrackerOptions opt, bool horned, bool dissolving) {
-    DuneTracker tr(opt);
-    for (int i = 0; i <= 60; ++i) {
+    return track_each_second(opt, [&](int i, DuneSample& s) {
       const double t = i, g = std::min(t / 10.0, 1.0);
-      DuneSample s;
-      s.t = t, s.found = true, s.xc = 1e-3 * t;
       s.length = 1e-3 * (20 + 10.5 * g), s.width = 1e-3 * (25 + 10 * g);
       s.horn_length = horned ? 4e-3 * std::min(t / 8.0, 1.0) : 0.0;  // in its band from t = 7.2
       s.horns = horned && t >= 5;
       s.volume = 1e-7 * (dissolving ? 10.0 - 8.0 * std::max(0.0, t - 10) / 50 : 10.0);
-      tr.add(s);
-    }
-    return tr;
+    });
   };
   DuneTrackerOptions plain;
   // The plain rule tests L, W (and L_h where the final window has horns) only: a hornless,
