@@ -139,6 +139,26 @@ static void BM_dem_bare_step(benchmark::State& state) {
 BENCHMARK(BM_stepper_pure_dem)->Arg(1000)->Arg(20000);
 BENCHMARK(BM_dem_bare_step)->Name("BM_stepper_bare_dem")->Arg(1000)->Arg(20000);
 
+// The DEM sub-step inside a coupled interval (the paper's forces, two-way, Kernel): the
+// coupler's explicit forces and implicit two-way drag in every half kick, against
+// BM_stepper_bare_dem at the same grain count.
+static void BM_dem_substep_coupled(benchmark::State& state) {
+  const Grid g = bench_grid();
+  const Fluid fluid = make_fluid();
+  Grains gr = make_bed(static_cast<std::size_t>(state.range(0)), g);
+  using Policy = cp::TwoWay<cp::voidfraction::Kernel, PaperForces>;
+  cp::Coupler<Policy, Fluid, Grains> coupler(Policy{}, fluid, gr);
+  coupler.begin(fluid, gr, 1e-4, 5e-6);
+  auto ext = coupler.external();
+  for (auto _ : state) {
+    gr.step(5e-6, ext);
+    coupler.after_substep(gr);
+  }
+  state.counters["particle-steps/s"] = benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_dem_substep_coupled)->Arg(1000)->Arg(40000);
+BENCHMARK(BM_dem_bare_step)->Name("BM_stepper_bare_dem")->Arg(40000);
+
 // One coupled interval (the paper's forces, two-way, Kernel) against its parts.
 template <class VF>
 static void BM_stepper_coupled(benchmark::State& state) {

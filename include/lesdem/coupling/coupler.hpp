@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -119,7 +120,7 @@ class Coupler {
       weights_.build(policy_.void_fraction, grid_, n, pos, [&](std::size_t i) { return r[i]; });
       eps_.update(grid_, weights_, [&](std::size_t i) { return 4.18879020478639098 * r[i] * r[i] * r[i]; });
     }
-    g_.resize(n);
+    gid_.resize(n), force_.resize(n), drag_.resize(n), g_.resize(n);
     const auto* v = p.template data<dem::field::Velocity>();
     const auto* m = p.template data<dem::field::Mass>();
     const auto* id = p.template data<dem::field::GlobalId>();
@@ -140,18 +141,21 @@ class Coupler {
       const Vec3 vi(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
       const GrainSample gs{vi, 2.0 * r[i], m[i]};
       const GrainForcing f = policy_.forces.evaluate(s, gs);
+      gid_[i] = id[i];
+      force_[i] = f.explicit_force;
       auto& st = g_[i];
-      st.gid = id[i];
-      st.force = f.explicit_force;
       st.returned = f.returned_force;
-      st.effective_mass = m[i] + f.added_mass;
       st.added_mass = f.added_mass;
-      st.rate = f.drag_coefficient / st.effective_mass;
-      st.target = s.velocity;
-      st.ratio = two_way && parcel > 0.0 ? st.effective_mass / (rho * gs.volume() * parcel) : 0.0;
-      st.impulse = Vec3::Zero();
       st.v_start = vi;
       st.weight_row = i;
+      auto& d = drag_[i];
+      d.effective_mass = m[i] + f.added_mass;
+      const double rate = f.drag_coefficient / d.effective_mass;
+      const double ratio = two_way && parcel > 0.0 ? d.effective_mass / (rho * gs.volume() * parcel) : 0.0;
+      d.rate = rate / (1.0 + ratio * half_ * rate);  // the parcel's response, fixed for the interval
+      d.share = ratio / d.effective_mass;
+      d.target = s.velocity;
+      d.impulse = Vec3::Zero();
     });
     departed_.clear();
   }
@@ -162,21 +166,18 @@ class Coupler {
     static constexpr bool has_force = true;  ///< explicit fluid forces
     static constexpr bool has_drag = Coupler::has_drag;  ///< a Drag<...> is in the force list
     static constexpr bool has_added_mass = Coupler::has_added_mass;  ///< AddedMass is in the list
-    Vec3 force(std::size_t i) const { return c->g_[i].force; }  ///< explicit force on grain i, N
+    Vec3 force(std::size_t i) const { return c->force_[i]; }  ///< explicit force on grain i, N
     /// Implicit drag rate k of grain i, 1/s: K / m_eff, reduced (two-way) by the response of
     /// the grain's fluid parcel.
-    double drag_rate(std::size_t i) const {
-      const auto& s = c->g_[i];
-      return s.rate / (1.0 + s.ratio * c->half_ * s.rate);
-    }
-    Vec3 drag_velocity(std::size_t i) const { return c->g_[i].target; }  ///< fluid velocity u the drag relaxes to, m/s
+    double drag_rate(std::size_t i) const { return c->drag_[i].rate; }
+    Vec3 drag_velocity(std::size_t i) const { return c->drag_[i].target; }  ///< fluid velocity u the drag relaxes to, m/s
     /// Records the drag impulse J (N s) grain i received (two-way: the parcel velocity loses it).
     void add_drag_impulse(std::size_t i, const Vec3& j) const {
-      auto& s = c->g_[i];
-      s.impulse += j;
-      if constexpr (two_way) s.target -= j * (s.ratio / s.effective_mass);  // the parcel gives what the grain gets
+      auto& d = c->drag_[i];
+      d.impulse += j;
+      if constexpr (two_way) d.target -= j * d.share;  // the parcel gives what the grain gets
     }
-    double effective_mass(std::size_t i) const { return c->g_[i].effective_mass; }  ///< m + added mass, kg
+    double effective_mass(std::size_t i) const { return c->drag_[i].effective_mass; }  ///< m + added mass, kg
   };
   External external() { return External{this}; }  ///< the hook to pass to the DEM step
 
@@ -185,22 +186,27 @@ class Coupler {
     const auto& p = grains.particles();
     const std::size_t n = p.size();
     const auto* id = p.template data<dem::field::GlobalId>();
-    bool same = n == g_.size();
-    for (std::size_t i = 0; same && i < n; ++i) same = id[i] == g_[i].gid;
+    bool same = n == gid_.size();
+    for (std::size_t i = 0; same && i < n; ++i) same = id[i] == gid_[i];
     if (same) return;
     std::unordered_map<std::uint64_t, std::size_t> where;
-    where.reserve(g_.size());
-    for (std::size_t i = 0; i < g_.size(); ++i) where.emplace(g_[i].gid, i);
-    std::vector<GrainState> next(n);
+    where.reserve(gid_.size());
+    for (std::size_t i = 0; i < gid_.size(); ++i) where.emplace(gid_[i], i);
+    std::vector<std::size_t> old(n);
     for (std::size_t i = 0; i < n; ++i) {
       auto it = where.find(id[i]);
       if (it == where.end())
         throw Error("coupling: grain global id", std::to_string(id[i]), "a grain present when the interval began");
-      next[i] = g_[it->second];
+      old[i] = it->second;
       where.erase(it);
     }
-    for (const auto& [gid, i] : where) departed_.push_back(g_[i]);  // left the domain: impulse still returned
-    g_.swap(next);
+    for (const auto& [gid, i] : where) departed_.push_back({g_[i], drag_[i].impulse});  // impulse still returned
+    auto gather = [&](auto& a) {
+      std::remove_cvref_t<decltype(a)> next(n);
+      for (std::size_t i = 0; i < n; ++i) next[i] = a[old[i]];
+      a.swap(next);
+    };
+    gather(gid_), gather(force_), gather(drag_), gather(g_);
   }
 
   /// Ends the interval: for TwoWay, builds the fluid's face source from the impulses.
@@ -208,19 +214,19 @@ class Coupler {
     if constexpr (two_way) {
       const auto& p = grains.particles();
       const auto* v = p.template data<dem::field::Velocity>();
-      auto momentum = [&](const GrainState& s, const Vec3& v_end) {
+      auto momentum = [&](const GrainState& s, const Vec3& impulse, const Vec3& v_end) {
         // Drag (implicit) + explicit disturbance forces - the implicit added-mass part.
-        return Vec3(s.impulse + s.returned * interval_ - s.added_mass * (v_end - s.v_start));
+        return Vec3(impulse + s.returned * interval_ - s.added_mass * (v_end - s.v_start));
       };
       const std::size_t n = g_.size();
       // Per weight-row momentum: rows are the grains as they were at begin().
       row_momentum_.assign(3 * weights_.grains(), 0.0);
       for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 dp = momentum(g_[i], Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]));
+        const Vec3 dp = momentum(g_[i], drag_[i].impulse, Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]));
         for (int d = 0; d < 3; ++d) row_momentum_[3 * g_[i].weight_row + d] = dp[d];
       }
-      for (const auto& s : departed_) {
-        const Vec3 dp = momentum(s, s.v_start);  // its last velocity is unknown; the implicit added-mass part is dropped
+      for (const auto& [s, impulse] : departed_) {
+        const Vec3 dp = momentum(s, impulse, s.v_start);  // its last velocity is unknown; the implicit added-mass part is dropped
         for (int d = 0; d < 3; ++d) row_momentum_[3 * s.weight_row + d] = dp[d];
       }
       weights_.template scatter<3>(cell_momentum_, cells_.size(),
@@ -257,12 +263,22 @@ class Coupler {
   }
 
  private:
+  // What the half kicks of every sub-step read and write, packed in one 72-byte record per
+  // grain: the kick streams through these alone. `rate` is already reduced by the parcel's
+  // response; `share` = ratio / m_eff turns a drag impulse into the parcel's velocity loss.
+  struct DragState {
+    Vec3 target = Vec3::Zero(), impulse = Vec3::Zero();
+    double rate = 0, effective_mass = 0, share = 0;
+  };
+  // The rest of a grain's interval state, read once at end().
   struct GrainState {
-    std::uint64_t gid = 0;
-    Vec3 force = Vec3::Zero(), returned = Vec3::Zero(), target = Vec3::Zero(), impulse = Vec3::Zero(),
-         v_start = Vec3::Zero();
-    double effective_mass = 0, added_mass = 0, rate = 0, ratio = 0;
+    Vec3 returned = Vec3::Zero(), v_start = Vec3::Zero();
+    double added_mass = 0;
     std::size_t weight_row = 0;
+  };
+  struct Departed {
+    GrainState state;
+    Vec3 impulse;
   };
 
   // Cell momentum -> face accelerations. x and z: half to each face of the cell (uniform,
@@ -304,7 +320,12 @@ class Coupler {
   CellIndex cells_;
   GrainWeights weights_;
   VoidFractionField eps_;
-  std::vector<GrainState> g_, departed_;
+  // Per grain, in the DEM's current storage order (re-sorted with it by global id).
+  std::vector<std::uint64_t> gid_;
+  std::vector<Vec3> force_;
+  std::vector<DragState> drag_;
+  std::vector<GrainState> g_;
+  std::vector<Departed> departed_;
   std::vector<double> row_momentum_, cell_momentum_;
   FaceSource source_;
   double interval_ = 0, half_ = 0, last_dt_ = 0, eps_interval_ = 0;

@@ -451,21 +451,29 @@ class System {
     const Vec3 g = cfg_.gravity;
     pfor("lesdem::dem::kick", 0, static_cast<std::ptrdiff_t>(p_.size()), [&](std::ptrdiff_t ii) {
       const auto i = static_cast<std::size_t>(ii);
-      double inv_m = 1.0 / m[i], gs = 1.0;
+      // Scalar components, no Vec3 temporaries: GCC spills those to the stack in pieces and
+      // reloads them across the pieces (a failed store forward stalls every grain).
+      double me = m[i], inv_m = 1.0 / me, gs = 1.0;
       if constexpr (External::has_added_mass) {
-        const double me = ext.effective_mass(i);
-        inv_m = 1.0 / me, gs = m[i] / me;
+        me = ext.effective_mass(i);
+        inv_m = 1.0 / me, gs = m[i] * inv_m;
       }
-      Vec3 a(F[3 * i] * inv_m + gs * g[0], F[3 * i + 1] * inv_m + gs * g[1], F[3 * i + 2] * inv_m + gs * g[2]);
-      Eigen::Map<Vec3> vi(v + 3 * i);
+      double* vi = v + 3 * i;
+      double a[3];
+      for (int d = 0; d < 3; ++d) a[d] = F[3 * i + d] * inv_m + gs * g[d];
       if constexpr (External::has_drag) {
         const double k = ext.drag_rate(i);
         const Vec3 u = ext.drag_velocity(i);
-        const Vec3 vn = (vi + h * (a + k * u)) / (1.0 + h * k);
-        ext.add_drag_impulse(i, Vec3((h * k / inv_m) * (u - vn)));
-        vi = vn;
+        const double c = 1.0 / (1.0 + h * k), to_impulse = h * k * me;
+        Vec3 j;
+        for (int d = 0; d < 3; ++d) {
+          const double vn = (vi[d] + h * (a[d] + k * u[d])) * c;
+          j[d] = to_impulse * (u[d] - vn);
+          vi[d] = vn;
+        }
+        ext.add_drag_impulse(i, j);
       } else {
-        vi += h * a;
+        for (int d = 0; d < 3; ++d) vi[d] += h * a[d];
       }
       if constexpr (has_rotation) {
         double* w = p_.template data<field::Omega>();
