@@ -97,7 +97,7 @@ class Coupler {
   /// Starts an interval of length dt (the fluid step) with DEM sub-steps of dt_dem.
   void begin(const Fluid& fluid, Grains& grains, double dt, double dt_dem) {
     interval_ = dt;
-    half_ = 0.5 * dt_dem;
+    const double half = 0.5 * dt_dem;  // the DEM's half kick
     auto& p = grains.particles();
     const std::size_t n = p.size();
     const auto* x = p.template data<dem::field::Position>();
@@ -152,7 +152,7 @@ class Coupler {
       d.effective_mass = m[i] + f.added_mass;
       const double rate = f.drag_coefficient / d.effective_mass;
       const double ratio = two_way && parcel > 0.0 ? d.effective_mass / (rho * gs.volume() * parcel) : 0.0;
-      d.rate = rate / (1.0 + ratio * half_ * rate);  // the parcel's response, fixed for the interval
+      d.rate = rate / (1.0 + ratio * half * rate);  // the parcel's response, fixed for the interval
       d.share = ratio / d.effective_mass;
       d.target = s.velocity;
       d.impulse = Vec3::Zero();
@@ -328,7 +328,7 @@ class Coupler {
   std::vector<Departed> departed_;
   std::vector<double> row_momentum_, cell_momentum_;
   FaceSource source_;
-  double interval_ = 0, half_ = 0, last_dt_ = 0, eps_interval_ = 0;
+  double interval_ = 0, last_dt_ = 0, eps_interval_ = 0;
 };
 
 }  // namespace lesdem::coupling
