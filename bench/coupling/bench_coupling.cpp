@@ -137,7 +137,7 @@ static void BM_dem_bare_step(benchmark::State& state) {
   state.counters["particle-steps/s"] = benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_stepper_pure_dem)->Arg(1000)->Arg(20000);
-BENCHMARK(BM_dem_bare_step)->Name("BM_stepper_bare_dem")->Arg(1000)->Arg(20000);
+BENCHMARK(BM_dem_bare_step)->Name("BM_stepper_bare_dem")->Arg(1000)->Arg(20000)->Arg(40000);
 
 // The DEM sub-step inside a coupled interval (the paper's forces, two-way, Kernel): the
 // coupler's explicit forces and implicit two-way drag in every half kick, against
@@ -157,7 +157,6 @@ static void BM_dem_substep_coupled(benchmark::State& state) {
   state.counters["particle-steps/s"] = benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_dem_substep_coupled)->Arg(1000)->Arg(40000);
-BENCHMARK(BM_dem_bare_step)->Name("BM_stepper_bare_dem")->Arg(40000);
 
 // One coupled interval (the paper's forces, two-way, Kernel) against its parts.
 template <class VF>
