@@ -7,7 +7,7 @@ function(lesdem_add_example name)
   target_compile_definitions(${name} PRIVATE LESDEM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 endfunction()
 
-foreach(ex IN ITEMS pile channel settling barchan tutorial)
+foreach(ex IN ITEMS pile channel settling barchan bedload tutorial)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}/CMakeLists.txt)
     add_subdirectory(${ex})
   endif()

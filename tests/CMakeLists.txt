@@ -18,7 +18,7 @@ endfunction()
 lesdem_add_test_area(lesdem_tests_core core
   core/test_error.cpp core/test_parallel.cpp core/test_progress.cpp core/test_io.cpp)
 
-foreach(area IN ITEMS grid fluid dem coupling stepper analysis stability verification examples failtest barchan tutorial)
+foreach(area IN ITEMS grid fluid dem coupling stepper analysis stability verification examples failtest barchan bedload tutorial)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

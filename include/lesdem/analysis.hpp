@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Umbrella for lesdem/analysis: bed height maps, dune geometry and tracking, plane fluxes,
+// Umbrella for lesdem/analysis: bed height maps, bed-load flux and laws, dune geometry and tracking, plane fluxes,
 // grain tracks and the statistics (fits, kernel densities, histograms) they use.
 #pragma once
 #include "lesdem/analysis/bed_height_map.hpp"
+#include "lesdem/analysis/bed_load.hpp"
 #include "lesdem/analysis/dune_geometry.hpp"
 #include "lesdem/analysis/dune_tracker.hpp"
 #include "lesdem/analysis/grain_tracks.hpp"

@@ -141,6 +141,12 @@ class ChannelFlow {
   double driving_acceleration() const { return f_drive_; }
   /// Target bulk velocity of ConstantFlowRate (m/s), once set.
   double target_bulk_velocity() const { return target_ub_; }
+  /// Holds the bulk velocity at ub (m/s) from the next step on: a flow started at rest (a
+  /// pour in still water) then driven, without a checkpoint that carries the target.
+  void set_target_bulk_velocity(double ub) requires Forcing::holds_flow_rate {
+    if (!std::isfinite(ub)) throw Error("ChannelFlow target bulk velocity", lesdem::detail::to_text(ub), "finite (m/s)");
+    target_ub_ = ub, target_set_ = true;
+  }
 
   /// Bulk velocity U_b = int u dV / (Lx Ly Lz), m/s.
   double bulk_velocity() const {

@@ -1,0 +1,283 @@
+// SPDX-License-Identifier: MIT
+// lesdem-bedload: the bed-load flux of the barchan scene over a flat, periodic bed of the
+// paper's grains. A layer of grains is poured on the floor of a small channel in still water,
+// the turbulent flow is imposed over it with the grains held (so the flow adapts to the bed),
+// then the grains are released and their volumetric flux q and the bed shear stress are
+// measured. q* = q / sqrt((s - 1) g d^3) against the bed's Shields number is the transport
+// law of the model, compared with the empirical laws (analysis/bed_load.hpp): the rate that
+// sets a barchan's celerity, isolated from the dune. Presets: smoke (seconds, the test
+// suite), study (one point of the law: `--set u_bulk=...`; scripts/bedload_study sweeps).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "lesdem/lesdem.hpp"
+#include "lesdem/analysis/bed_load.hpp"
+#include "example_support.hpp"
+
+namespace fs = std::filesystem;
+namespace ld = lesdem;
+namespace bl = lesdem::analysis::bedload;
+
+// ---- the scene: the barchan example's, one alias block --------------------------------------
+using Grid = ld::grid::ChannelGrid<ld::grid::GeometricStretching>;
+using Fluid = ld::fluid::ChannelFlow<Grid, ld::fluid::sgs::Wale, ld::fluid::forcing::ConstantFlowRate>;
+using Grains = ld::dem::System<ld::dem::contact::HertzMindlin, ld::dem::rolling::ConstantTorque>;
+using Coupling = ld::coupling::TwoWay<ld::coupling::voidfraction::Kernel,
+    ld::coupling::Forces<ld::coupling::force::Drag<ld::coupling::drag::Gidaspow>, ld::coupling::force::PressureGradient,
+                         ld::coupling::force::ViscousStress, ld::coupling::force::AddedMass>>;
+using Scene = ld::CoupledStepper<Fluid, Grains, Coupling>;
+
+namespace {
+
+struct Params {
+  std::string preset;
+  // channel, m: a minimal channel (L_x+ ~ 340, L_z+ ~ 170 at u* = 0.017 m/s) over the bed
+  double lx = 0.02, ly = 0.026, lz = 0.01;
+  int nx = 16, ny = 48, nz = 16;
+  double first_cell = 5e-5;
+  double u_bulk = 0.27, u_tau_guess = 0.017;  // m/s
+  double nu = 1e-6, rho_f = 1000.0;
+  double cw = 0.325, cfl = 0.5, max_fluid_dt = 2e-3;
+  // grains: the barchan example's (the paper's Table I plus its rolling resistance)
+  double d = 0.5e-3, rho_p = 2500.0, youngs = 5e6, poisson = 0.45, restitution = 0.1, friction = 0.6;
+  double rolling = 0.05;
+  double dem_dt = 5e-6;
+  double bed_depth = 2e-3;      // m, settled bed (at solid fraction 0.6)
+  double pour_packing = 0.3;    // solid fraction of the random fill before settling
+  // phases, s
+  double t_pour = 0.2, t_hold = 3.0, t_run = 4.0, t_skip = 1.0;  // t_skip: transient after release, not averaged
+  double frame_dt = 0.01;
+  long long seed = 2020;
+};
+
+std::vector<std::pair<std::string, std::string>> preset_list() {
+  return {{"smoke", "8 x 16 x 8 cells, ~500 grains, hundredths of a second per phase: the ctest end-to-end run"},
+          {"study", "0.02 x 0.026 x 0.01 m channel, 16 x 48 x 16 cells, 2 mm bed (~3,700 grains), 3 s hold, 4 s run, the last 3 averaged (default)"}};
+}
+
+Params make_preset(const ld::io::CommandLine& cl) {
+  Params p;
+  p.preset = cl.preset();
+  if (p.preset == "smoke") {
+    p.lx = 0.008, p.ly = 0.012, p.lz = 0.005, p.nx = 8, p.ny = 16, p.nz = 8, p.first_cell = 2e-4;
+    p.bed_depth = 1.5e-3;
+    p.t_pour = 0.02, p.t_hold = 0.01, p.t_run = 0.03, p.t_skip = 0.01, p.frame_dt = 0.005;
+  } else if (p.preset != "study") {
+    throw ld::Error("--preset", p.preset, "smoke, study");
+  }
+  auto D = [&](const char* k, double& v) { v = cl.get(k, v); };
+  auto I = [&](const char* k, int& v) { v = static_cast<int>(cl.get_int(k, v)); };
+  D("lx", p.lx), D("ly", p.ly), D("lz", p.lz), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz), D("first_cell", p.first_cell);
+  D("u_bulk", p.u_bulk), D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
+  D("rolling", p.rolling), D("friction", p.friction), D("restitution", p.restitution), D("youngs", p.youngs);
+  D("dem_dt", p.dem_dt), D("bed_depth", p.bed_depth), D("pour_packing", p.pour_packing);
+  D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_run", p.t_run), D("t_skip", p.t_skip), D("frame_dt", p.frame_dt);
+  p.seed = cl.get_int("seed", p.seed);
+  ld::require_positive("lx", p.lx), ld::require_positive("lz", p.lz), ld::require_positive("u_bulk", p.u_bulk);
+  ld::require_in_range("bed_depth", p.bed_depth, 2.0 * p.d, 0.4 * p.ly);
+  ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
+  ld::require_non_negative("t_pour", p.t_pour), ld::require_non_negative("t_hold", p.t_hold);
+  ld::require_positive("t_run", p.t_run), ld::require_positive("frame_dt", p.frame_dt);
+  ld::require_in_range("t_skip", p.t_skip, 0.0, p.t_run, {true, false});
+  return p;
+}
+
+const ld::Vec3 gravity(0.0, -ld::constants::standard_gravity, 0.0);
+
+Grains make_grains(const Params& p) {
+  ld::dem::SystemConfig cfg;
+  cfg.domain.lo = ld::Vec3::Zero();
+  cfg.domain.hi = ld::Vec3(p.lx, p.ly, p.lz);
+  cfg.domain.periodic = {true, false, true};  // a flat bed without ends, periodic like the fluid
+  cfg.walls = {ld::dem::PlaneWall::floor(0.0), ld::dem::PlaneWall::lid(p.ly)};
+  cfg.gravity = gravity;  // buoyancy comes from PressureGradient
+  ld::dem::contact::HertzMindlin law;
+  law.youngs_modulus = p.youngs, law.poisson_ratio = p.poisson, law.restitution = p.restitution, law.friction = p.friction;
+  return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, -1.0});
+}
+
+// Mass and inertia times `factor`, grains stopped: holds the bed (gravity off) and releases it.
+void scale_grain_inertia(Grains& grains, double factor) {
+  auto& pa = grains.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    pa.get<ld::dem::field::Mass>(i) *= factor;
+    pa.get<ld::dem::field::Inertia>(i) *= factor;
+    pa.get<ld::dem::field::Velocity>(i).setZero();
+    pa.get<ld::dem::field::Omega>(i).setZero();
+  }
+}
+
+// Kinematic shear stress on the lid (plane average), m^2/s^2.
+double lid_shear_stress(const Fluid& f) {
+  const auto& g = f.grid();
+  const int j = g.ny() - 1;
+  double s = 0.0;
+  for (int k = 0; k < g.nz(); ++k)
+    for (int i = 0; i < g.nx(); ++i) s += f.u()(i, j, k);
+  return f.properties().viscosity * s / (static_cast<double>(g.nx()) * g.nz()) / (g.ly() - g.yc(j));
+}
+
+struct Frame {
+  double q = 0, h_bed = 0, tau_bed = 0, moving = 0;
+};
+
+// The measurements of one frame. The bed's total shear stress follows from the x-momentum of
+// the fluid above the bed surface h: the driving pressure gradient G over (L_y - h) minus what
+// the lid takes, tau(h) = G (L_y - h) - tau_lid (instantaneous here; only its time mean is a
+// stress). The surface is where the solid fraction falls to half the bed's bulk value.
+Frame measure(const Scene& sim, const Params& p, double phi_bulk) {
+  const auto& pa = sim.grains().particles();
+  const std::size_t n = pa.size();
+  const double area = p.lx * p.lz;
+  const std::span<const double> x(pa.data<ld::dem::field::Position>(), 3 * n), v(pa.data<ld::dem::field::Velocity>(), 3 * n),
+      r(pa.data<ld::dem::field::Radius>(), n);
+  Frame f;
+  f.q = ld::analysis::volume_flux(v, r, area, 0);
+  const ld::analysis::SolidFractionProfile prof(x, r, area, p.d / 20.0, static_cast<std::size_t>(std::ceil(p.ly / (p.d / 20.0))));
+  f.h_bed = prof.surface(phi_bulk);
+  f.tau_bed = sim.fluid().driving_acceleration() * (p.ly - f.h_bed) - lid_shear_stress(sim.fluid());
+  const double v_moving = 0.1 * std::sqrt((p.rho_p / p.rho_f - 1.0) * ld::constants::standard_gravity * p.d);
+  for (std::size_t i = 0; i < n; ++i) f.moving += v[3 * i] > v_moving ? 1.0 : 0.0;
+  return f;
+}
+
+double mean_of(const std::vector<double>& a) {
+  double s = 0;
+  for (double x : a) s += x;
+  return a.empty() ? NAN : s / static_cast<double>(a.size());
+}
+// Standard error of the mean from 8 consecutive blocks (the frames are correlated).
+double block_error(const std::vector<double>& a) {
+  const std::size_t nb = 8, len = a.size() / nb;
+  if (len < 2) return NAN;
+  std::vector<double> m;
+  for (std::size_t b = 0; b < nb; ++b) m.push_back(mean_of(std::vector<double>(a.begin() + b * len, a.begin() + (b + 1) * len)));
+  const double mu = mean_of(m);
+  double s = 0;
+  for (double x : m) s += (x - mu) * (x - mu);
+  return std::sqrt(s / (nb - 1) / nb);
+}
+
+int run(const ld::io::CommandLine& cl, const Params& p) {
+  const double wall0 = ld::wall_seconds();
+  const fs::path out = cl.out();
+  fs::create_directories(out);
+  const bool quiet = cl.quiet();
+  const ld::ProgressOptions popt{quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic};
+  const double s = p.rho_p / p.rho_f, g0 = ld::constants::standard_gravity;
+  const double galileo = std::sqrt((s - 1.0) * g0 * p.d * p.d * p.d) / p.nu;
+
+  Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{0.0, p.first_cell});
+  Scene sim([&] { return Fluid(grid, ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
+                               ld::fluid::forcing::ConstantFlowRate{0.0}); },
+            make_grains(p), Coupling{},
+            ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
+  Grains& grains = sim.grains();
+
+  // 1. The bed: a random fill of the layer, settled in still water.
+  const double vp = std::numbers::pi * p.d * p.d * p.d / 6.0;
+  const auto n_grains = static_cast<std::size_t>(std::lround(0.6 * p.lx * p.lz * p.bed_depth / vp));
+  const double h_fill = std::min(p.bed_depth * 0.6 / p.pour_packing, 0.8 * p.ly);
+  const auto spheres = ld::dem::insertion::random_fill(
+      ld::dem::insertion::Box{ld::Vec3::Zero(), ld::Vec3(p.lx, h_fill, p.lz)}, n_grains,
+      ld::dem::insertion::Diameters{p.d, p.d}, static_cast<std::uint64_t>(p.seed), {}, 5000000);
+  if (spheres.size() < n_grains)
+    throw ld::Error("pour_packing", ld::detail::to_text(p.pour_packing), "a fill the random insertion reaches (lower it)");
+  for (const auto& sp : spheres) grains.add_grain(sp.centre, sp.radius, p.rho_p);
+  {
+    ld::ProgressReporter pr(std::cerr, 0.0, p.t_pour, p.preset + " pour", popt);
+    while (grains.time() < p.t_pour - 1e-12) {
+      sim.step();
+      pr.update(grains.time(), sim.steps(), "max speed " + std::to_string(grains.max_speed()) + " m/s");
+    }
+    pr.finish(grains.time(), sim.steps());
+  }
+  const auto& pa = grains.particles();
+  const std::size_t n = pa.size();
+  const ld::analysis::SolidFractionProfile settled(std::span<const double>(pa.data<ld::dem::field::Position>(), 3 * n),
+                                                   std::span<const double>(pa.data<ld::dem::field::Radius>(), n), p.lx * p.lz,
+                                                   p.d / 20.0, static_cast<std::size_t>(std::ceil(p.ly / (p.d / 20.0))));
+  const double phi_bulk = settled.mean(p.d, std::max(1.5 * p.d, 0.5 * p.bed_depth));
+  const double h0 = settled.surface(phi_bulk);
+
+  // 2. The flow imposed over the held bed, at the target bulk velocity.
+  sim.fluid().set_turbulent(p.u_bulk, p.u_tau_guess, 0.15, static_cast<std::uint64_t>(p.seed));
+  sim.fluid().set_target_bulk_velocity(p.u_bulk);
+  scale_grain_inertia(grains, 1e5);
+  grains.set_gravity(ld::Vec3::Zero());
+  const double t_hold0 = sim.fluid().time();
+  {
+    ld::ProgressReporter pr(std::cerr, 0.0, p.t_hold, p.preset + " hold", popt);
+    while (sim.fluid().time() - t_hold0 < p.t_hold - 1e-12) {
+      sim.step();
+      pr.update(sim.fluid().time() - t_hold0, sim.steps(), "bed held, u_b " + std::to_string(sim.fluid().bulk_velocity()));
+    }
+    pr.finish(sim.fluid().time() - t_hold0, sim.steps());
+  }
+  scale_grain_inertia(grains, 1e-5);
+  grains.set_gravity(gravity);
+
+  // 3. Released: the flux and the bed stress, one frame every frame_dt.
+  const double t0 = sim.fluid().time(), w_run = ld::wall_seconds();
+  ld::io::CsvTable series({"t", "q", "q_star", "h_bed", "tau_bed", "theta_bed", "moving_fraction", "u_bulk", "lid_tau"});
+  std::vector<double> qs, taus, movs;
+  double next = 0.0;
+  ld::ProgressReporter pr(std::cerr, 0.0, p.t_run, p.preset + " run", popt);
+  while (sim.fluid().time() - t0 < p.t_run - 1e-12) {
+    sim.step();
+    const double t = sim.fluid().time() - t0;
+    if (t + 1e-12 >= next) {
+      next += p.frame_dt;
+      const Frame f = measure(sim, p, phi_bulk);
+      if (!std::isfinite(f.q)) throw ld::Error("bed-load flux", "not finite", "a stable run (lower cfl or dem_dt)");
+      series.add_row({t, f.q, bl::einstein_number(f.q, s, g0, p.d), f.h_bed, f.tau_bed, bl::shields_number(f.tau_bed, s, g0, p.d),
+                      f.moving / static_cast<double>(n), sim.fluid().bulk_velocity(), lid_shear_stress(sim.fluid())});
+      if (t >= p.t_skip) qs.push_back(f.q), taus.push_back(f.tau_bed), movs.push_back(f.moving / static_cast<double>(n));
+      pr.update(t, sim.steps(), "q* " + std::to_string(bl::einstein_number(f.q, s, g0, p.d)));
+    }
+  }
+  pr.finish(sim.fluid().time() - t0, sim.steps());
+  const double run_wall = ld::wall_seconds() - w_run;
+  series.write(out / "bedload_timeseries.csv");
+
+  const double q = mean_of(qs), tau = mean_of(taus);
+  const double theta = bl::shields_number(tau, s, g0, p.d), qstar = bl::einstein_number(q, s, g0, p.d);
+  const double theta_c = bl::threshold_soulsby(galileo);
+  ld::io::JsonObject j;
+  j.set("preset", p.preset.c_str()).set("grains", n).set("u_bulk", p.u_bulk).set("galileo", galileo);
+  j.set("phi_bulk", phi_bulk).set("h_bed_initial", h0).set("grid", (std::to_string(p.nx) + "x" + std::to_string(p.ny) + "x" + std::to_string(p.nz)).c_str());
+  j.set("tau_bed", tau).set("u_star_bed", std::sqrt(std::max(0.0, tau))).set("theta_bed", theta);
+  j.set("theta_bed_stderr", bl::shields_number(block_error(taus), s, g0, p.d));
+  j.set("q", q).set("q_star", qstar).set("q_star_stderr", bl::einstein_number(block_error(qs), s, g0, p.d));
+  j.set("moving_fraction", mean_of(movs));
+  j.set("theta_c_soulsby", theta_c).set("q_star_mpm", bl::meyer_peter_mueller(theta)).set("q_star_wong_parker", bl::wong_parker(theta));
+  j.set("q_star_cheng", bl::cheng(theta)).set("q_star_wong_parker_soulsby_threshold", bl::wong_parker(theta, theta_c));
+  j.set("averaged_seconds", p.t_run - p.t_skip).set("frames_averaged", qs.size());
+  j.set("seconds_per_simulated_second", run_wall / p.t_run).set("wall_seconds", ld::wall_seconds() - wall0);
+  j.set("threads", ld::max_threads());
+  ld::examples::write_summary(out, j);
+  if (!quiet)
+    std::cerr << "lesdem-bedload: theta_bed = " << theta << ", q* = " << qstar << " (Wong-Parker " << bl::wong_parker(theta)
+              << ", Cheng " << bl::cheng(theta) << "), " << run_wall / p.t_run << " wall s per simulated s; " << out / "summary.json" << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return ld::examples::example_main(
+      argc, argv, "study", "out/bedload", "lesdem-bedload: bed-load flux over a flat periodic bed against the Shields number",
+      preset_list(),
+      "  --set keys: u_bulk, lx, ly, lz, nx, ny, nz, first_cell, u_tau_guess, cw, cfl, max_fluid_dt, rolling, friction,\n"
+      "    restitution, youngs, dem_dt, bed_depth, pour_packing, t_pour, t_hold, t_run, t_skip, frame_dt, seed\n",
+      [](const ld::io::CommandLine& cl) {
+        const Params p = make_preset(cl);
+        cl.check_all_used();
+        return run(cl, p);
+      });
+}
