@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
-#include <unordered_map>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
@@ -181,26 +180,27 @@ class Coupler {
   };
   External external() { return External{this}; }  ///< the hook to pass to the DEM step
 
-  /// After each DEM sub-step: follow re-sorting and removal (grains keyed by global id).
+  /// After each DEM sub-step: follow the re-sorting and removal the step reports
+  /// (dem::System's permutation(): new index k came from old index permutation()[k]); the
+  /// global ids check that the bookkeeping agrees, and grains that left keep their impulse.
   void after_substep(const Grains& grains) {
     const auto& p = grains.particles();
     const std::size_t n = p.size();
-    const auto* id = p.template data<dem::field::GlobalId>();
-    bool same = n == gid_.size();
-    for (std::size_t i = 0; same && i < n; ++i) same = id[i] == gid_[i];
-    if (same) return;
-    std::unordered_map<std::uint64_t, std::size_t> where;
-    where.reserve(gid_.size());
-    for (std::size_t i = 0; i < gid_.size(); ++i) where.emplace(gid_[i], i);
-    std::vector<std::size_t> old(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      auto it = where.find(id[i]);
-      if (it == where.end())
-        throw Error("coupling: grain global id", std::to_string(id[i]), "a grain present when the interval began");
-      old[i] = it->second;
-      where.erase(it);
+    if (!grains.reordered()) {
+      if (n != gid_.size())
+        throw Error("coupling: grains in the DEM", std::to_string(n), std::to_string(gid_.size()) + " (none added or removed outside a step)");
+      return;
     }
-    for (const auto& [gid, i] : where) departed_.push_back({g_[i], drag_[i].impulse});  // impulse still returned
+    const auto* id = p.template data<dem::field::GlobalId>();
+    const std::vector<std::size_t>& old = grains.permutation();
+    std::vector<char> kept(gid_.size(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (old[i] >= gid_.size() || gid_[old[i]] != id[i])
+        throw Error("coupling: grain global id", std::to_string(id[i]), "a grain present when the interval began");
+      kept[old[i]] = 1;
+    }
+    for (std::size_t i = 0; i < gid_.size(); ++i)
+      if (!kept[i]) departed_.push_back({g_[i], drag_[i].impulse});  // impulse still returned
     auto gather = [&](auto& a) {
       std::remove_cvref_t<decltype(a)> next(n);
       for (std::size_t i = 0; i < n; ++i) next[i] = a[old[i]];
