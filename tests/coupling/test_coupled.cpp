@@ -5,8 +5,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <utility>
 
+#include "lesdem/coupling/coupler.hpp"
 #include "lesdem/coupling/coupling.hpp"
 #include "lesdem/coupling/drag/gidaspow.hpp"
 #include "lesdem/coupling/drag/schiller_naumann.hpp"
@@ -391,4 +394,38 @@ TEST_CASE("volume-averaged stepper: water flows back through a rising cloud as m
   const double layer = 144 * 4.18879020478639098 * r * r * r;
   INFO("water volume through y = " << g.yf(j) << ": " << water << " m^3, one layer of grains " << layer << " m^3");
   CHECK(water == Approx(-layer).epsilon(0.02));
+}
+
+TEST_CASE("the coupler follows the DEM's re-sorting and removal: each grain keeps its own coupling state",
+          "[coupling][stepper][reorder]") {
+  using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::AddedMass>;
+  using Policy = cp::TwoWay<cp::voidfraction::Kernel, F>;
+  const StillFluid fluid = still_fluid(0.02, 0.04, 0.02, 10, 40, 10);
+  dem::SystemConfig cfg;
+  cfg.domain.hi = Vec3(0.02, 0.04, 0.02);
+  cfg.domain.periodic = {false, false, true};
+  cfg.gravity = Vec3::Zero();
+  cfg.allow_unsafe_dt = true;             // no contacts: grains spaced apart
+  cfg.resort_interval = 1;                // a Morton re-sort after every step
+  cfg.outflow = dem::Outflow{true, 0, 0.015};
+  Grains gr(dem::contact::HertzMindlin{}, cfg);
+  // Radii differ grain by grain, so each grain's effective mass (m + added mass) is its own;
+  // the column at x ~ 0.01497 crosses the outflow face (0.015) in the first step.
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b)
+      gr.add_grain(Vec3(0.01497 - 1.5e-3 * a + 1e-6 * b, 0.004 + 4e-3 * b, 0.0195 - 2.3e-3 * a), 1e-4 * (1.0 + 0.01 * (8 * a + b)),
+                   2500.0, Vec3(0.5, 0.0, 0.0));
+  cp::Coupler<Policy, StillFluid, Grains> coupler(Policy{}, fluid, gr);
+  coupler.begin(fluid, gr, 1e-3, 1e-4);
+  auto ext = coupler.external();
+  std::map<std::uint64_t, double> m_eff;
+  for (std::size_t i = 0; i < gr.size(); ++i) m_eff[gr.particles().get<dem::field::GlobalId>(i)] = ext.effective_mass(i);
+  gr.step(1e-4, ext);
+  REQUIRE(gr.reordered());
+  coupler.after_substep(gr);
+  CHECK(gr.size() == 56);  // the 8 grains of the first column left
+  for (std::size_t i = 0; i < gr.size(); ++i) CHECK(ext.effective_mass(i) == m_eff.at(gr.particles().get<dem::field::GlobalId>(i)));
+  // A grain added outside a step is not one the interval knows: refused, not mixed up.
+  gr.add_grain(Vec3(0.005, 0.03, 0.005), 1e-4, 2500.0);
+  CHECK_THROWS_AS(coupler.after_substep(gr), lesdem::Error);
 }
