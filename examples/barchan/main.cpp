@@ -199,19 +199,6 @@ Grid make_grid(const Params& p) {
 
 const ld::Vec3 gravity(0.0, -ld::constants::standard_gravity, 0.0);
 
-// Multiplies every grain's mass and inertia by `factor` and stops it: a large factor (with
-// gravity off) freezes the bed for the fixed-bed mode and the hold before release, its
-// inverse releases it.
-void scale_grain_inertia(Grains& grains, double factor) {
-  auto& pa = grains.particles();
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    pa.get<ld::dem::field::Mass>(i) *= factor;
-    pa.get<ld::dem::field::Inertia>(i) *= factor;
-    pa.get<ld::dem::field::Velocity>(i).setZero();
-    pa.get<ld::dem::field::Omega>(i).setZero();
-  }
-}
-
 // The positions of a frozen bed when it was frozen (by id: storage order changes at
 // re-sorts) and the largest displacement since, per component, minimum image in z (and in x
 // for recirculating grains): what the fixed-bed mode and the hold report.
@@ -512,7 +499,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       // The pile held in place while the imposed field adjusts to it, then released at rest.
       const double w1 = ld::wall_seconds(), th0 = sim.fluid().time();
       const FrozenBedCheck frozen(grains);
-      scale_grain_inertia(grains, p.fixed_bed_mass);
+      ld::examples::scale_grain_inertia(grains, p.fixed_bed_mass);
       grains.set_gravity(ld::Vec3::Zero());
       ld::ProgressReporter hprog(std::cerr, 0.0, p.t_hold, p.preset + " hold", progress_options(cl));
       while (sim.fluid().time() - th0 < p.t_hold - 1e-12) {
@@ -521,7 +508,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       }
       hprog.finish(sim.fluid().time() - th0, sim.steps(), "pile held");
       hold_disp = frozen.max_displacement(grains, p);
-      scale_grain_inertia(grains, 1.0 / p.fixed_bed_mass);
+      ld::examples::scale_grain_inertia(grains, 1.0 / p.fixed_bed_mass);
       grains.set_gravity(gravity);
       hold_wall = ld::wall_seconds() - w1;
     }
@@ -954,7 +941,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   if (p.fixed_bed > 0 && final_geom.found && !stopped_early) {
     const double w0 = ld::wall_seconds();
     const FrozenBedCheck frozen(grains);
-    scale_grain_inertia(grains, p.fixed_bed_mass);
+    ld::examples::scale_grain_inertia(grains, p.fixed_bed_mass);
     grains.set_gravity(ld::Vec3::Zero());
     const auto& fg = sim.fluid().grid();
     const int ny = fg.ny(), nxg = fg.nx(), nzg = fg.nz();

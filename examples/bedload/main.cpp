@@ -101,17 +101,6 @@ Grains make_grains(const Params& p) {
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, -1.0});
 }
 
-// Mass and inertia times `factor`, grains stopped: holds the bed (gravity off) and releases it.
-void scale_grain_inertia(Grains& grains, double factor) {
-  auto& pa = grains.particles();
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    pa.get<ld::dem::field::Mass>(i) *= factor;
-    pa.get<ld::dem::field::Inertia>(i) *= factor;
-    pa.get<ld::dem::field::Velocity>(i).setZero();
-    pa.get<ld::dem::field::Omega>(i).setZero();
-  }
-}
-
 // Kinematic shear stress on the lid (plane average), m^2/s^2.
 double lid_shear_stress(const Fluid& f) {
   const auto& g = f.grid();
@@ -144,23 +133,6 @@ Frame measure(const Scene& sim, const Params& p, double phi_bulk) {
   const double v_moving = 0.1 * std::sqrt((p.rho_p / p.rho_f - 1.0) * ld::constants::standard_gravity * p.d);
   for (std::size_t i = 0; i < n; ++i) f.moving += v[3 * i] > v_moving ? 1.0 : 0.0;
   return f;
-}
-
-double mean_of(const std::vector<double>& a) {
-  double s = 0;
-  for (double x : a) s += x;
-  return a.empty() ? NAN : s / static_cast<double>(a.size());
-}
-// Standard error of the mean from 8 consecutive blocks (the frames are correlated).
-double block_error(const std::vector<double>& a) {
-  const std::size_t nb = 8, len = a.size() / nb;
-  if (len < 2) return NAN;
-  std::vector<double> m;
-  for (std::size_t b = 0; b < nb; ++b) m.push_back(mean_of(std::vector<double>(a.begin() + b * len, a.begin() + (b + 1) * len)));
-  const double mu = mean_of(m);
-  double s = 0;
-  for (double x : m) s += (x - mu) * (x - mu);
-  return std::sqrt(s / (nb - 1) / nb);
 }
 
 int run(const ld::io::CommandLine& cl, const Params& p) {
@@ -208,7 +180,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   // 2. The flow imposed over the held bed, at the target bulk velocity.
   sim.fluid().set_turbulent(p.u_bulk, p.u_tau_guess, 0.15, static_cast<std::uint64_t>(p.seed));
   sim.fluid().set_target_bulk_velocity(p.u_bulk);
-  scale_grain_inertia(grains, 1e5);
+  ld::examples::scale_grain_inertia(grains, 1e5);
   grains.set_gravity(ld::Vec3::Zero());
   const double t_hold0 = sim.fluid().time();
   {
@@ -219,7 +191,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     }
     pr.finish(sim.fluid().time() - t_hold0, sim.steps());
   }
-  scale_grain_inertia(grains, 1e-5);
+  ld::examples::scale_grain_inertia(grains, 1e-5);
   grains.set_gravity(gravity);
 
   // 3. Released: the flux and the bed stress, one frame every frame_dt.
@@ -245,16 +217,17 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double run_wall = ld::wall_seconds() - w_run;
   series.write(out / "bedload_timeseries.csv");
 
-  const double q = mean_of(qs), tau = mean_of(taus);
+  namespace st = ld::analysis;
+  const double q = st::mean_std(qs).mean, tau = st::mean_std(taus).mean;
   const double theta = bl::shields_number(tau, s, g0, p.d), qstar = bl::einstein_number(q, s, g0, p.d);
   const double theta_c = bl::threshold_soulsby(galileo);
   ld::io::JsonObject j;
   j.set("preset", p.preset.c_str()).set("grains", n).set("u_bulk", p.u_bulk).set("galileo", galileo);
   j.set("phi_bulk", phi_bulk).set("h_bed_initial", h0).set("grid", (std::to_string(p.nx) + "x" + std::to_string(p.ny) + "x" + std::to_string(p.nz)).c_str());
   j.set("tau_bed", tau).set("u_star_bed", std::sqrt(std::max(0.0, tau))).set("theta_bed", theta);
-  j.set("theta_bed_stderr", bl::shields_number(block_error(taus), s, g0, p.d));
-  j.set("q", q).set("q_star", qstar).set("q_star_stderr", bl::einstein_number(block_error(qs), s, g0, p.d));
-  j.set("moving_fraction", mean_of(movs));
+  j.set("theta_bed_stderr", bl::shields_number(st::block_standard_error(taus), s, g0, p.d));
+  j.set("q", q).set("q_star", qstar).set("q_star_stderr", bl::einstein_number(st::block_standard_error(qs), s, g0, p.d));
+  j.set("moving_fraction", st::mean_std(movs).mean);
   j.set("theta_c_soulsby", theta_c).set("q_star_mpm", bl::meyer_peter_mueller(theta)).set("q_star_wong_parker", bl::wong_parker(theta));
   j.set("q_star_cheng", bl::cheng(theta)).set("q_star_wong_parker_soulsby_threshold", bl::wong_parker(theta, theta_c));
   j.set("averaged_seconds", p.t_run - p.t_skip).set("frames_averaged", qs.size());

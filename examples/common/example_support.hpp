@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Small helpers the example programs share: their main() (the common command line and
-// error handling), running a plot script with Debian's matplotlib (skipped with a message
+// error handling), freezing and releasing a grain bed, running a plot script with Debian's matplotlib (skipped with a message
 // when it is missing) and the summary.json write.
 #pragma once
 #include <cstdlib>
@@ -13,6 +13,7 @@
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/parallel.hpp"
+#include "lesdem/dem/field.hpp"
 #include "lesdem/io/command_line.hpp"
 
 #include "lesdem/io/atomic_file.hpp"
@@ -73,6 +74,20 @@ int example_main(int argc, char** argv, const char* default_preset, const char* 
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 1;
+  }
+}
+
+/// Multiplies every grain's mass and inertia by `factor` and stops it: a large factor (with
+/// gravity off) freezes a bed (the barchan's fixed-bed mode and hold, the bed-load study's
+/// hold), its inverse releases it.
+template <class Grains>
+void scale_grain_inertia(Grains& grains, double factor) {
+  auto& pa = grains.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    pa.template get<dem::field::Mass>(i) *= factor;
+    pa.template get<dem::field::Inertia>(i) *= factor;
+    pa.template get<dem::field::Velocity>(i).setZero();
+    pa.template get<dem::field::Omega>(i).setZero();
   }
 }
 

@@ -2,7 +2,8 @@
 // Bed-load analysis on inputs with known answers: the solid fraction of a simple cubic
 // lattice of spheres (pi / 6 per layer, the exact top-layer profile and so the surface at
 // sqrt(2/3) r above the top centres), the volumetric flux of grains of known velocity, and
-// the empirical laws' own limits (threshold curve, zero below threshold, growth above).
+// the empirical laws' own limits (threshold curve, zero below threshold, growth above), and
+// the block standard error of a correlated series.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "lesdem/analysis/bed_load.hpp"
+#include "lesdem/analysis/statistics.hpp"
 #include "lesdem/core/error.hpp"
 
 using namespace lesdem::analysis;
@@ -84,4 +86,18 @@ TEST_CASE("empirical bed-load laws: thresholds and growth", "[analysis][bedload]
   CHECK(cheng(4.0) / (13 * 8) == Approx(1.0).epsilon(0.01));
   CHECK(einstein_number(std::sqrt(1.5 * 9.81 * 1e-9), 2.5, 9.81, 1e-3) == Approx(1.0));
   CHECK(shields_number(1.5 * 9.81 * 1e-3, 2.5, 9.81, 1e-3) == Approx(1.0));
+}
+
+TEST_CASE("block standard error: the spread of block means over sqrt(blocks)", "[analysis][bedload][statistics]") {
+  // Eight blocks of 5 equal values 0..7 (and a remainder of 3 dropped): block means 0..7,
+  // sample standard deviation sqrt(6), error sqrt(6 / 8).
+  std::vector<double> v;
+  for (int b = 0; b < 8; ++b)
+    for (int k = 0; k < 5; ++k) v.push_back(b);
+  v.insert(v.end(), {100.0, 100.0, 100.0});
+  CHECK(block_standard_error(v, 8) == Approx(std::sqrt(6.0 / 8.0)));
+  // A constant series has no error; too short a series has no estimate; one block is refused.
+  CHECK(block_standard_error(std::vector<double>(40, 3.0)) == 0.0);
+  CHECK(std::isnan(block_standard_error(std::vector<double>(15, 1.0), 8)));
+  CHECK_THROWS_AS(block_standard_error(v, 1), lesdem::Error);
 }

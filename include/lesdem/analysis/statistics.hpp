@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
@@ -69,6 +70,19 @@ inline MeanStd mean_std(std::span<const double> v) {
   for (double a : v) q += (a - m.mean) * (a - m.mean);
   m.std = std::sqrt(q / static_cast<double>(v.size() - 1));
   return m;
+}
+
+/// Standard error of the mean of a correlated series by block averaging: the series is cut
+/// into `blocks` consecutive blocks of equal length (a remainder at the end is dropped) and the
+/// error is the blocks' means' standard deviation over sqrt(blocks). Blocks longer than the
+/// correlation time make it honest; NaN when a block would hold fewer than 2 values.
+inline double block_standard_error(std::span<const double> v, std::size_t blocks = 8) {
+  if (blocks < 2) throw Error("block_standard_error blocks", std::to_string(blocks), ">= 2");
+  const std::size_t len = v.size() / blocks;
+  if (len < 2) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> means(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) means[b] = mean_std(v.subspan(b * len, len)).mean;
+  return mean_std(means).std / std::sqrt(static_cast<double>(blocks));
 }
 
 /// Normal-reference ("optimal for a normal density") bandwidth of Bowman & Azzalini
