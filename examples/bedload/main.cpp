@@ -234,6 +234,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   j.set("seconds_per_simulated_second", run_wall / p.t_run).set("wall_seconds", ld::wall_seconds() - wall0);
   j.set("threads", ld::max_threads());
   ld::examples::write_summary(out, j);
+  ld::examples::run_python_plot("lesdem-bedload", LESDEM_BEDLOAD_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet)
     std::cerr << "lesdem-bedload: theta_bed = " << theta << ", q* = " << qstar << " (Wong-Parker " << bl::wong_parker(theta)
               << ", Cheng " << bl::cheng(theta) << "), " << run_wall / p.t_run << " wall s per simulated s; " << out / "summary.json" << "\n";

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # After `lesdem-bedload --preset smoke --out OUT`: summary.json holds the measured law's keys
-# with physical values, and the time series exists.
+# with physical values, the time series and (with matplotlib) the figure exist.
 file(READ ${OUT}/summary.json s)
 function(summary_number out key)
   string(REGEX MATCH "\"${key}\": ([0-9.e+-]+)" _ "${s}")
@@ -30,4 +30,9 @@ if(theta LESS 0.0 OR theta GREATER 1.0)
 endif()
 if(NOT EXISTS ${OUT}/bedload_timeseries.csv)
   message(FATAL_ERROR "missing ${OUT}/bedload_timeseries.csv")
+endif()
+# The figure, where Debian's matplotlib is there to draw it.
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE no_mpl OUTPUT_QUIET ERROR_QUIET)
+if(no_mpl EQUAL 0 AND NOT EXISTS ${OUT}/bedload.png)
+  message(FATAL_ERROR "missing ${OUT}/bedload.png (matplotlib is installed)")
 endif()
