@@ -101,16 +101,6 @@ Grains make_grains(const Params& p) {
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, -1.0});
 }
 
-// Kinematic shear stress on the lid (plane average), m^2/s^2.
-double lid_shear_stress(const Fluid& f) {
-  const auto& g = f.grid();
-  const int j = g.ny() - 1;
-  double s = 0.0;
-  for (int k = 0; k < g.nz(); ++k)
-    for (int i = 0; i < g.nx(); ++i) s += f.u()(i, j, k);
-  return f.properties().viscosity * s / (static_cast<double>(g.nx()) * g.nz()) / (g.ly() - g.yc(j));
-}
-
 struct Frame {
   double q = 0, h_bed = 0, tau_bed = 0, moving = 0;
 };
@@ -129,7 +119,7 @@ Frame measure(const Scene& sim, const Params& p, double phi_bulk) {
   f.q = ld::analysis::volume_flux(v, r, area, 0);
   const ld::analysis::SolidFractionProfile prof(x, r, area, p.d / 20.0, static_cast<std::size_t>(std::ceil(p.ly / (p.d / 20.0))));
   f.h_bed = prof.surface(phi_bulk);
-  f.tau_bed = sim.fluid().driving_acceleration() * (p.ly - f.h_bed) - lid_shear_stress(sim.fluid());
+  f.tau_bed = sim.fluid().driving_acceleration() * (p.ly - f.h_bed) - sim.fluid().wall_shear_stress(ld::fluid::ChannelWall::top);
   const double v_moving = 0.1 * std::sqrt((p.rho_p / p.rho_f - 1.0) * ld::constants::standard_gravity * p.d);
   for (std::size_t i = 0; i < n; ++i) f.moving += v[3 * i] > v_moving ? 1.0 : 0.0;
   return f;
@@ -208,7 +198,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       const Frame f = measure(sim, p, phi_bulk);
       if (!std::isfinite(f.q)) throw ld::Error("bed-load flux", "not finite", "a stable run (lower cfl or dem_dt)");
       series.add_row({t, f.q, bl::einstein_number(f.q, s, g0, p.d), f.h_bed, f.tau_bed, bl::shields_number(f.tau_bed, s, g0, p.d),
-                      f.moving / static_cast<double>(n), sim.fluid().bulk_velocity(), lid_shear_stress(sim.fluid())});
+                      f.moving / static_cast<double>(n), sim.fluid().bulk_velocity(), sim.fluid().wall_shear_stress(ld::fluid::ChannelWall::top)});
       if (t >= p.t_skip) qs.push_back(f.q), taus.push_back(f.tau_bed), movs.push_back(f.moving / static_cast<double>(n));
       pr.update(t, sim.steps(), "q* " + std::to_string(bl::einstein_number(f.q, s, g0, p.d)));
     }

@@ -186,6 +186,23 @@ TEST_CASE("bad fluid input gives a clear lesdem::Error", "[fluid][errors]") {
   CHECK(flow.stable_dt(1.0) == Approx(2.0 * flow.stable_dt(0.5)).epsilon(1e-12));
 }
 
+TEST_CASE("each wall's shear stress: Poiseuille's on both, the two differ in a perturbed field, their mean is the both-wall value",
+          "[fluid][wall_stress]") {
+  const Geo g(0.3, 0.05, 0.16, 8, 32, 8, grid::GeometricStretching{2.0});
+  ChannelFlow<Geo> flow(g, FluidProperties{1000.0, 1e-6});
+  flow.set_laminar(0.3);
+  const double bottom = flow.wall_shear_stress(ChannelWall::bottom), top = flow.wall_shear_stress(ChannelWall::top);
+  // Poiseuille: tau_w = 3 nu U_b / delta (first-cell gradient: within the grid's first-order estimate)
+  CHECK(bottom == Approx(3e-6 * 0.3 / 0.025).epsilon(0.05));
+  CHECK(top == Approx(bottom).epsilon(1e-12));
+  CHECK(flow.wall_shear_stress() == Approx(0.5 * (bottom + top)).epsilon(1e-12));
+  // A perturbed field differs wall by wall; the both-wall value stays their mean.
+  flow.set_turbulent(0.3, 0.02, 0.3, 7);
+  const double b2 = flow.wall_shear_stress(ChannelWall::bottom), t2 = flow.wall_shear_stress(ChannelWall::top);
+  CHECK(std::abs(b2 - t2) > 1e-9 * std::abs(b2));  // the walls are sampled apart (one wall twice would give 0)
+  CHECK(flow.wall_shear_stress() == Approx(0.5 * (b2 + t2)).epsilon(1e-12));
+}
+
 TEST_CASE("Crank-Nicolson is consistent with the explicit scheme (2nd order in dt)",
           "[fluid][verification]") {
   const Geo g(0.3, 0.05, 0.16, 12, 16, 12, grid::GeometricStretching{4.0});

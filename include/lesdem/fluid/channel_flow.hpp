@@ -59,6 +59,9 @@ namespace detail {
 struct NoField {};
 }  // namespace detail
 
+/// A wall of the channel: y = 0 or y = L_y.
+enum class ChannelWall { bottom, top };
+
 /// Incompressible channel flow between walls at y = 0 and y = ly, periodic in x and z.
 /// \tparam Grid a lesdem::grid::ChannelGrid<...>
 /// \tparam Sgs a SubgridModel (sgs::None, sgs::Smagorinsky, sgs::Wale)
@@ -450,14 +453,11 @@ class ChannelFlow {
   Statistics::Profile profile() const { return stats_.profile(m_, props_.viscosity); }
 
   /// Instantaneous plane-averaged kinematic wall shear stress of both walls, m^2/s^2.
-  double wall_shear_stress() const {
-    const double s = detail::reduce("lesdem::fluid::tau_w", m_.nz, work(), 0.0, [&](std::ptrdiff_t kk) {
-      const int k = static_cast<int>(kk);
-      double a = 0.0;
-      for (int i = 0; i < m_.nx; ++i) a += u_(i, 0, k) + u_(i, m_.ny - 1, k);
-      return a;
-    });
-    return props_.viscosity * s / (2.0 * m_.nx * m_.nz) / grid_.yc(0);
+  double wall_shear_stress() const { return wall_stress(true, true); }
+  /// The same for one wall (a bed below a smooth lid: the two differ), m^2/s^2, positive for
+  /// flow in +x at that wall.
+  double wall_shear_stress(ChannelWall wall) const {
+    return wall_stress(wall == ChannelWall::bottom, wall == ChannelWall::top);
   }
 
   /// Wall time per phase (rhs, update, pressure, sgs).
@@ -666,6 +666,20 @@ class ChannelFlow {
       double* U = &u_(0, j, k);
       for (int i = 0; i < m_.nx; ++i) U[i] += du;
     });
+  }
+
+  // nu du/dy at the chosen walls, plane-averaged (the grid is symmetric: both first cells at yc(0)).
+  double wall_stress(bool bottom, bool top) const {
+    const double s = detail::reduce("lesdem::fluid::tau_w", m_.nz, work(), 0.0, [&](std::ptrdiff_t kk) {
+      const int k = static_cast<int>(kk);
+      double a = 0.0;
+      if (bottom && top)
+        for (int i = 0; i < m_.nx; ++i) a += u_(i, 0, k) + u_(i, m_.ny - 1, k);
+      else
+        for (int i = 0; i < m_.nx; ++i) a += u_(i, bottom ? 0 : m_.ny - 1, k);
+      return a;
+    });
+    return props_.viscosity * s / ((bottom && top ? 2.0 : 1.0) * m_.nx * m_.nz) / grid_.yc(0);
   }
 
   Grid grid_;
