@@ -6,6 +6,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <span>
 #include <string>
@@ -22,6 +23,11 @@ struct SolidFractionProfile {
   double dy = 0.0;          ///< m
   std::vector<double> phi;  ///< phi(y_k)
 
+  /// \param xyz positions (x, y, z) per sphere, m
+  /// \param radius radii, m
+  /// \param area the slab's horizontal area, m^2 (> 0)
+  /// \param dy_ sample spacing, m (> 0)
+  /// \param n number of samples
   SolidFractionProfile(std::span<const double> xyz, std::span<const double> radius, double area, double dy_, std::size_t n)
       : dy(dy_), phi(n, 0.0) {
     require_positive("SolidFractionProfile area", area);

@@ -145,8 +145,10 @@ class ChannelFlow {
   /// Target bulk velocity of ConstantFlowRate (m/s), once set.
   double target_bulk_velocity() const { return target_ub_; }
   /// Holds the bulk velocity at ub (m/s) from the next step on: a flow started at rest (a
-  /// pour in still water) then driven, without a checkpoint that carries the target.
-  void set_target_bulk_velocity(double ub) requires Forcing::holds_flow_rate {
+  /// pour in still water) then driven, without a checkpoint that carries the target. Only
+  /// with a Forcing that holds the flow rate; throws lesdem::Error for a non-finite ub.
+  void set_target_bulk_velocity(double ub) {
+    static_assert(Forcing::holds_flow_rate, "ChannelFlow::set_target_bulk_velocity: the Forcing must hold the flow rate (forcing::ConstantFlowRate)");
     if (!std::isfinite(ub)) throw Error("ChannelFlow target bulk velocity", lesdem::detail::to_text(ub), "finite (m/s)");
     target_ub_ = ub, target_set_ = true;
   }
