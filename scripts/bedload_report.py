@@ -23,7 +23,7 @@ def laws(theta, theta_c):
 
 
 # Display names of the series folders scripts/bedload-study writes (LESDEM_BEDLOAD_TAG).
-NAMES = {"base": "base", "coarse": "coarse grid", "rolling0": "no rolling resistance"}
+NAMES = {"base": "base", "coarse": "coarse grid", "rolling0": "no rolling resistance", "wide": "box 1.5 x wider and longer"}
 
 
 def main(runs, out_dir):
