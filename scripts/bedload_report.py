@@ -2,7 +2,8 @@
 """Collects lesdem-bedload runs (RUNS/<series>/ub*/summary.json) into the model's transport
 law: a CSV and JSON of (series, u_bulk, theta_bed, q*, errors, cost) and a PNG of q* against
 theta beside Meyer-Peter & Mueller, Wong & Parker, Cheng, a fit q* = a (theta - theta_c)^1.5
-per series, and the crest fluxes the barchans carry (this model's and the paper's).
+per series, and the crest fluxes the barchans carry (this model's and the paper's); copies
+each run's own bedload.png as <series>_ub<U>_timeseries.png.
 
     /usr/bin/python3 scripts/bedload_report.py RUNS OUT_DIR
 """
@@ -11,6 +12,7 @@ import glob
 import json
 import math
 import os
+import shutil
 import sys
 
 
@@ -64,6 +66,13 @@ def main(runs, out_dir):
     for r in rows:
         r["fit"] = fits.get(r["series"])
     os.makedirs(out_dir, exist_ok=True)
+    # Each run's own figure (bedload.png: q* and theta against time) beside the law.
+    for f in sorted(glob.glob(os.path.join(runs, "*", "ub*", "bedload.png"))):
+        run_dir = os.path.dirname(f)
+        name = "%s_%s_timeseries.png" % (os.path.basename(os.path.dirname(run_dir)), os.path.basename(run_dir))
+        tmp = os.path.join(out_dir, name + ".tmp")
+        shutil.copyfile(f, tmp)
+        os.replace(tmp, os.path.join(out_dir, name))
     tmp = os.path.join(out_dir, "bedload_law.csv.tmp")
     with open(tmp, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=[k for k in rows[0].keys() if k != "fit"], extrasaction="ignore")
