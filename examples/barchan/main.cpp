@@ -35,6 +35,9 @@ using Barchan = ld::CoupledStepper<Fluid, Grains, Coupling>;
 // The same scene with the volume-averaged fluid equations (CFDEM's set; the paper writes the
 // single-phase ones): `--set equations=volume-averaged`. The spin-up stays single-phase.
 using BarchanAveraged = Barchan::with_equations<ld::fluid::equations::VolumeAveraged>;
+// The same scene with a shear lift on every grain (absent in the paper's force set):
+// `--set forces=paper+lift`, single-phase equations only.
+using BarchanLift = Barchan::with_force<ld::coupling::force::SaffmanMeiLift>;
 
 namespace {
 
@@ -53,6 +56,7 @@ struct Params {
   double wall_friction = -1.0;  // grain-floor/lid/inlet Coulomb mu; < 0 = friction (the paper: one mu)
   double wall_rolling = -1.0;   // grain-floor/lid/inlet mu_r; < 0 = rolling
   std::string equations = "incompressible";  // or "volume-averaged" (eps in the fluid equations)
+  std::string forces = "paper";  // or "paper+lift" (Saffman-Mei lift added)
   double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
   // pile
@@ -161,6 +165,10 @@ Params make_preset(const ld::io::CommandLine& cl) {
   p.equations = cl.get_string("equations", p.equations);
   if (p.equations != "incompressible" && p.equations != "volume-averaged")
     throw ld::Error("--set equations", p.equations, "incompressible, volume-averaged");
+  p.forces = cl.get_string("forces", p.forces);
+  if (p.forces != "paper" && p.forces != "paper+lift") throw ld::Error("--set forces", p.forces, "paper, paper+lift");
+  if (p.forces == "paper+lift" && p.equations != "incompressible")
+    throw ld::Error("--set forces", p.forces, "paper with equations=volume-averaged (the lift is built for the single-phase scene)");
   ld::require_positive("lx", p.lx), ld::require_positive("ly", p.ly), ld::require_positive("lz", p.lz);
   ld::require_at_least("grains", p.grains, 1);
   ld::require_positive("pile_radius", p.pile_radius);
@@ -413,6 +421,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   ld::SceneDescription sd;
   sd.grain_diameter = p.d, sd.grain_density = p.rho_p, sd.fluid_density = p.rho_f, sd.viscosity = p.nu;
   sd.friction_velocity = p.u_tau_guess, sd.dem_dt = p.dem_dt;
+  sd.has_lift = Scene::coupling_type::forces_type::template has<ld::coupling::force::SaffmanMeiLift>;
   {
     const Grid g = make_grid(p);
     sd.min_cell_size = g.dy(0), sd.max_cell_size = std::max({g.dx(), g.dz(), g.dy(p.ny / 2)});
@@ -433,7 +442,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   else spin.file = p.spinup_from.empty() ? resume_dir / "spinup.bin" : fs::path(p.spinup_from);  // the run's, or the one it reused
 
   // The coupled scene. The fluid starts at rest (flow rate held at 0) for the pour.
-  Coupling coupling{};
+  typename Scene::coupling_type coupling{};
   Scene sim([&] { return make_fluid<typename Scene::fluid_type>(p, 0.0); }, make_grains(p), coupling,
               ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
   Grains& grains = sim.grains();
@@ -528,6 +537,10 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     if (ran_with != p.equations)
       throw ld::Error("--set equations", p.equations,
                       "the equations of the run being resumed (" + ran_with + ", " + (resume_dir / "state.bin").string() + ")");
+    const std::string forces_ran = rd.contains("barchan/forces") ? rd.get_string("barchan/forces") : "paper";
+    if (forces_ran != p.forces)
+      throw ld::Error("--set forces", p.forces,
+                      "the forces of the run being resumed (" + forces_ran + ", " + (resume_dir / "state.bin").string() + ")");
     // The DEM's and the coupler's whole state (histories, list order, re-sort schedule, the
     // previous field of Du/Dt): the resumed run continues bit-identically.
     grains.load(rd, "dem.");
@@ -652,6 +665,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     w.put("barchan/preset", p.preset);
     w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));
     w.put("barchan/equations", p.equations);
+    w.put("barchan/forces", p.forces);
     ld::examples::barchan::save_grains(w, "grains", grains);  // public state, for scripts
     grains.save(w, "dem.");                                   // everything, for --resume
     sim.coupling().save(w);
@@ -1001,7 +1015,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double extrapolated_h =
       (spin_rate * p.full_spinup + pour_rate * p.full_pour + sec_per_sim_sec * 3.0 * tc_for_extrapolation) / 3600.0;
   ld::io::JsonObject summary, timers, params, paperj;
-  summary.set("preset", p.preset).set("equations", p.equations);
+  summary.set("preset", p.preset).set("equations", p.equations).set("forces", p.forces);
   summary.set("grains_initial", static_cast<long long>(initial_ids.size()));
   summary.set("grains_final", static_cast<long long>(grains.size()));
   summary.set("t_c", tc);
@@ -1155,10 +1169,11 @@ int main(int argc, char** argv) {
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
       "  rolling wall_rolling friction wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
-      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate equations\n",
+      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate equations forces\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();
+        if (p.forces == "paper+lift") return run<BarchanLift>(cl, p);
         return p.equations == "volume-averaged" ? run<BarchanAveraged>(cl, p) : run<Barchan>(cl, p);
       });
 }

@@ -31,6 +31,8 @@ using Coupling = ld::coupling::TwoWay<ld::coupling::voidfraction::Kernel,
     ld::coupling::Forces<ld::coupling::force::Drag<ld::coupling::drag::Gidaspow>, ld::coupling::force::PressureGradient,
                          ld::coupling::force::ViscousStress, ld::coupling::force::AddedMass>>;
 using Scene = ld::CoupledStepper<Fluid, Grains, Coupling>;
+// The same scene with a shear lift on every grain: `--set forces=paper+lift`.
+using SceneLift = Scene::with_force<ld::coupling::force::SaffmanMeiLift>;
 
 namespace {
 
@@ -53,6 +55,7 @@ struct Params {
   double t_pour = 0.2, t_hold = 3.0, t_run = 4.0, t_skip = 1.0;  // t_skip: transient after release, not averaged
   double frame_dt = 0.01;
   long long seed = 2020;
+  std::string forces = "paper";  // or "paper+lift"
 };
 
 std::vector<std::pair<std::string, std::string>> preset_list() {
@@ -78,6 +81,8 @@ Params make_preset(const ld::io::CommandLine& cl) {
   D("dem_dt", p.dem_dt), D("bed_depth", p.bed_depth), D("pour_packing", p.pour_packing);
   D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_run", p.t_run), D("t_skip", p.t_skip), D("frame_dt", p.frame_dt);
   p.seed = cl.get_int("seed", p.seed);
+  p.forces = cl.get_string("forces", p.forces);
+  if (p.forces != "paper" && p.forces != "paper+lift") throw ld::Error("--set forces", p.forces, "paper, paper+lift");
   ld::require_positive("lx", p.lx), ld::require_positive("lz", p.lz), ld::require_positive("u_bulk", p.u_bulk);
   ld::require_in_range("bed_depth", p.bed_depth, 2.0 * p.d, 0.4 * p.ly);
   ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
@@ -109,12 +114,13 @@ struct Frame {
 // the fluid above the bed surface h: the driving pressure gradient G over (L_y - h) minus what
 // the lid takes, tau(h) = G (L_y - h) - tau_lid (instantaneous here; only its time mean is a
 // stress). The surface is where the solid fraction falls to half the bed's bulk value.
-Frame measure(const Scene& sim, const Params& p, double phi_bulk) {
+template <class Sim>
+Frame measure(const Sim& sim, const Params& p, double phi_bulk) {
   const auto& pa = sim.grains().particles();
   const std::size_t n = pa.size();
   const double area = p.lx * p.lz;
-  const std::span<const double> x(pa.data<ld::dem::field::Position>(), 3 * n), v(pa.data<ld::dem::field::Velocity>(), 3 * n),
-      r(pa.data<ld::dem::field::Radius>(), n);
+  const std::span<const double> x(pa.template data<ld::dem::field::Position>(), 3 * n),
+      v(pa.template data<ld::dem::field::Velocity>(), 3 * n), r(pa.template data<ld::dem::field::Radius>(), n);
   Frame f;
   f.q = ld::analysis::volume_flux(v, r, area, 0);
   const ld::analysis::SolidFractionProfile prof(x, r, area, p.d / 20.0, static_cast<std::size_t>(std::ceil(p.ly / (p.d / 20.0))));
@@ -125,6 +131,7 @@ Frame measure(const Scene& sim, const Params& p, double phi_bulk) {
   return f;
 }
 
+template <class Sim>
 int run(const ld::io::CommandLine& cl, const Params& p) {
   const double wall0 = ld::wall_seconds();
   const fs::path out = cl.out();
@@ -135,9 +142,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double galileo = std::sqrt((s - 1.0) * g0 * p.d * p.d * p.d) / p.nu;
 
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{0.0, p.first_cell});
-  Scene sim([&] { return Fluid(grid, ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
+  Sim sim([&] { return Fluid(grid, ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
                                ld::fluid::forcing::ConstantFlowRate{0.0}); },
-            make_grains(p), Coupling{},
+            make_grains(p), typename Sim::coupling_type{},
             ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
   Grains& grains = sim.grains();
 
@@ -212,7 +219,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double theta = bl::shields_number(tau, s, g0, p.d), qstar = bl::einstein_number(q, s, g0, p.d);
   const double theta_c = bl::threshold_soulsby(galileo);
   ld::io::JsonObject j;
-  j.set("preset", p.preset.c_str()).set("grains", n).set("u_bulk", p.u_bulk).set("galileo", galileo);
+  j.set("preset", p.preset.c_str()).set("forces", p.forces.c_str()).set("grains", n).set("u_bulk", p.u_bulk).set("galileo", galileo);
   j.set("phi_bulk", phi_bulk).set("h_bed_initial", h0).set("grid", (std::to_string(p.nx) + "x" + std::to_string(p.ny) + "x" + std::to_string(p.nz)).c_str());
   j.set("tau_bed", tau).set("u_star_bed", std::sqrt(std::max(0.0, tau))).set("theta_bed", theta);
   j.set("theta_bed_stderr", bl::shields_number(st::block_standard_error(taus), s, g0, p.d));
@@ -238,10 +245,11 @@ int main(int argc, char** argv) {
       argc, argv, "study", "out/bedload", "lesdem-bedload: bed-load flux over a flat periodic bed against the Shields number",
       preset_list(),
       "  --set keys: u_bulk, lx, ly, lz, nx, ny, nz, first_cell, u_tau_guess, cw, cfl, max_fluid_dt, rolling, friction,\n"
-      "    restitution, youngs, dem_dt, bed_depth, pour_packing, t_pour, t_hold, t_run, t_skip, frame_dt, seed\n",
+      "    restitution, youngs, dem_dt, bed_depth, pour_packing, t_pour, t_hold, t_run, t_skip, frame_dt, seed,\n"
+      "    forces (paper | paper+lift)\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();
-        return run(cl, p);
+        return p.forces == "paper+lift" ? run<SceneLift>(cl, p) : run<Scene>(cl, p);
       });
 }

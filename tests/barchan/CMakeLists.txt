@@ -22,4 +22,7 @@ if(TARGET lesdem-barchan)
   set_tests_properties(example.barchan.bad_input PROPERTIES LABELS barchan WILL_FAIL TRUE)
   add_test(NAME example.barchan.bad_equations COMMAND lesdem-barchan --preset smoke --set equations=averaged --out ${_out}_bad --quiet)
   set_tests_properties(example.barchan.bad_equations PROPERTIES LABELS barchan WILL_FAIL TRUE)
+  add_test(NAME example.barchan.bad_forces
+           COMMAND lesdem-barchan --preset smoke --set forces=paper+lift --set equations=volume-averaged --out ${_out}_bad --quiet)
+  set_tests_properties(example.barchan.bad_forces PROPERTIES LABELS barchan WILL_FAIL TRUE)
 endif()

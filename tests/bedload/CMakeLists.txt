@@ -7,6 +7,15 @@ if(TARGET lesdem-bedload)
   add_test(NAME example.bedload.outputs COMMAND ${CMAKE_COMMAND} -DOUT=${_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bedload_smoke.cmake)
   set_tests_properties(example.bedload.smoke example.bedload.outputs PROPERTIES LABELS bedload)
   set_tests_properties(example.bedload.outputs PROPERTIES DEPENDS example.bedload.smoke)
+  # The same scene with the Saffman-Mei lift added (Scene::with_force): it runs end to end.
+  add_test(NAME example.bedload.smoke_lift
+           COMMAND lesdem-bedload --preset smoke --out ${_out}_lift --threads 1 --quiet --set forces=paper+lift)
+  add_test(NAME example.bedload.outputs_lift
+           COMMAND ${CMAKE_COMMAND} -DOUT=${_out}_lift -DFORCES=paper+lift -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bedload_smoke.cmake)
+  set_tests_properties(example.bedload.smoke_lift example.bedload.outputs_lift PROPERTIES LABELS bedload)
+  set_tests_properties(example.bedload.outputs_lift PROPERTIES DEPENDS example.bedload.smoke_lift)
+  add_test(NAME example.bedload.bad_forces COMMAND lesdem-bedload --preset smoke --set forces=lift --out ${_out}_bad --quiet)
+  set_tests_properties(example.bedload.bad_forces PROPERTIES LABELS bedload WILL_FAIL TRUE)
   add_test(NAME example.bedload.bad_input COMMAND lesdem-bedload --preset smoke --set bed_depth=1 --out ${_out}_bad --quiet)
   set_tests_properties(example.bedload.bad_input PROPERTIES LABELS bedload WILL_FAIL TRUE)
 endif()

@@ -314,6 +314,17 @@ TEST_CASE("rebinding one policy of a scene keeps the others", "[coupling][static
   STATIC_REQUIRE(Averaged::fluid_type::volume_averaged);
   STATIC_REQUIRE(std::is_same_v<Averaged::fluid_type::sgs_type, PaperBarchan::fluid_type::sgs_type>);
   STATIC_REQUIRE(!PaperBarchan::fluid_type::volume_averaged);
+  using Lift = PaperBarchan::with_force<cp::force::SaffmanMeiLift>;
+  using LiftForces = Lift::coupling_type::forces_type;
+  STATIC_REQUIRE(LiftForces::has<cp::force::SaffmanMeiLift>);
+  STATIC_REQUIRE(LiftForces::size == PaperForces::size + 1);
+  STATIC_REQUIRE(LiftForces::needs<cp::field::Vorticity>);
+  STATIC_REQUIRE(!PaperForces::needs<cp::field::Vorticity>);
+  STATIC_REQUIRE(LiftForces::has<cp::force::AddedMass> && LiftForces::has_drag);
+  STATIC_REQUIRE(Lift::coupling_type::two_way);
+  STATIC_REQUIRE(std::is_same_v<Lift::fluid_type, PaperBarchan::fluid_type>);
+  using OneLift = One::with_force<cp::force::SaffmanMeiLift>;
+  STATIC_REQUIRE(!OneLift::coupling_type::two_way && OneLift::coupling_type::forces_type::has<cp::force::SaffmanMeiLift>);
 }
 
 namespace {
@@ -428,4 +439,42 @@ TEST_CASE("the coupler follows the DEM's re-sorting and removal: each grain keep
   // A grain added outside a step is not one the interval knows: refused, not mixed up.
   gr.add_grain(Vec3(0.005, 0.03, 0.005), 1e-4, 2500.0);
   CHECK_THROWS_AS(coupler.after_substep(gr), lesdem::Error);
+}
+
+#include "lesdem/coupling/fluid_sampler.hpp"
+#include "lesdem/coupling/force/saffman_mei_lift.hpp"
+
+TEST_CASE("the sampled vorticity of a shear flow is exact, and a resting grain in it is lifted away from the floor",
+          "[coupling][lift]") {
+  // u = gamma y (a viscous sublayer's profile): omega = (0, 0, -gamma) everywhere, to round-off
+  // for the centred and the one-sided differences alike; the lift slip x omega points up (+y).
+  const double gamma = 2.0;  // 1/s: gentle enough that Re_p stays on Mei's low branch (<= 40) across the channel
+  StillFluid fl = still_fluid();
+  const Grid& g = fl.grid();
+  for (int k = 0; k < g.nz(); ++k)
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = 0; i < g.nx(); ++i) fl.u()(i, j, k) = gamma * g.yc(j);
+  using LiftOnly = cp::Forces<cp::force::SaffmanMeiLift>;
+  STATIC_REQUIRE(cp::FluidSampler<LiftOnly, Grid>::stored_fields == 1);  // vorticity only
+  cp::FluidSampler<LiftOnly, Grid> sampler(g, Vec3(0, -9.81, 0));
+  sampler.update(fl, 0.0);
+  const LiftOnly forces;
+  for (const double y : {0.5 * (g.yc(0) + g.yc(1)), 0.01, 0.5 * g.ly(), g.yc(g.ny() - 1) - 1e-4}) {
+    const Vec3 x(0.0071, y, 0.0133);
+    const cp::FluidSample s = sampler.sample(fl, x);
+    CHECK(s.vorticity.z() == Approx(-gamma).epsilon(1e-10));
+    CHECK(std::abs(s.vorticity.x()) < 1e-9 * gamma);
+    CHECK(std::abs(s.vorticity.y()) < 1e-9 * gamma);
+    CHECK(s.velocity.x() == Approx(gamma * y).epsilon(1e-10));
+    const cp::GrainSample grain{Vec3::Zero(), 5e-4, 1.636e-7};
+    const cp::GrainForcing f = forces.evaluate(s, grain);
+    // The formula by hand: Re_p = u d / nu, beta = d gamma / (2 u), Mei's low-Re branch here.
+    const double u = gamma * y, re = u * 5e-4 / 1e-6, beta = 0.5 * 5e-4 * gamma / u;
+    REQUIRE(re <= 40.0);
+    const double c = (1.0 - 0.3314 * std::sqrt(beta)) * std::exp(-0.1 * re) + 0.3314 * std::sqrt(beta);
+    const double lift = 1.615 * 1000.0 * 25e-8 * std::sqrt(1e-6 / gamma) * c * u * gamma;
+    CHECK(f.explicit_force.y() > 0.0);
+    CHECK(f.explicit_force.y() == Approx(lift).epsilon(1e-9));
+    CHECK(std::abs(f.explicit_force.x()) < 1e-12 * lift);
+  }
 }

@@ -40,11 +40,19 @@ struct CouplingPolicy {
 
 /// The fluid drives the grains; nothing goes back.
 template <class VoidFraction, class ForceList>
-struct OneWay : CouplingPolicy<VoidFraction, ForceList, false> {};
+struct OneWay : CouplingPolicy<VoidFraction, ForceList, false> {
+  /// The same coupling with fluid force X added to its list.
+  template <class X>
+  using with_force = OneWay<VoidFraction, typename ForceList::template with<X>>;
+};
 
 /// Two-way: the drag, added-mass and lift reactions go back to the fluid, spread by the
 /// void-fraction method; momentum of fluid + grains is conserved to round-off.
 template <class VoidFraction, class ForceList>
-struct TwoWay : CouplingPolicy<VoidFraction, ForceList, true> {};
+struct TwoWay : CouplingPolicy<VoidFraction, ForceList, true> {
+  /// The same coupling with fluid force X added to its list.
+  template <class X>
+  using with_force = TwoWay<VoidFraction, typename ForceList::template with<X>>;
+};
 
 }  // namespace lesdem::coupling

@@ -53,6 +53,9 @@ class Forces {
   template <class T>
   static constexpr bool has = (std::is_same_v<T, F> || ...);
   static constexpr std::size_t size = sizeof...(F);  ///< number of forces
+  /// The same list with force X appended (X must not be listed already).
+  template <class X>
+  using with = Forces<F..., X>;
 
   Forces() = default;
   /// The forces with these parameters.

@@ -69,6 +69,11 @@ template <template <class, class, class, class, class, class> class F, class G, 
 struct rebind_sgs<F<G, S0, Fo, T, Fft, Eq>, S> {
   using type = F<G, S, Fo, T, Fft, Eq>;
 };
+// Looked up through a trait so that a scene without a coupling still instantiates.
+template <class Coupling, class Force>
+struct add_force {
+  using type = typename Coupling::template with_force<Force>;
+};
 template <class Fluid, class Equations>
 struct rebind_equations;
 template <template <class, class, class, class, class, class> class F, class G, class S, class Fo, class T, class Fft,
@@ -114,6 +119,10 @@ class CoupledStepper {
   /// The same scene with another coupling policy.
   template <class NewCoupling>
   using with_coupling = CoupledStepper<Fluid, Grains, NewCoupling>;
+  /// The same scene with one more fluid force (`with_force<coupling::force::SaffmanMeiLift>`);
+  /// a force already listed is a compile error.
+  template <class Force>
+  using with_force = CoupledStepper<Fluid, Grains, typename detail::add_force<Coupling, Force>::type>;
 
   /// \param fluid, grains each a value, or a callable returning one (for parts that
   ///        cannot be moved, e.g. a fluid owning FFT plans: `[&] { return Fluid(...); }`)
