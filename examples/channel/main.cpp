@@ -182,25 +182,8 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   ld::io::PvdCollection pvd(out / "channel.pvd");
   int snap = 0;
   auto write_vtk = [&]() {
-    const int nx = p.nx, ny = p.ny, nz = p.nz;
-    std::vector<double> x(nx + 1), z(nz + 1), vel(3 * static_cast<std::size_t>(nx) * ny * nz), pr(static_cast<std::size_t>(nx) * ny * nz),
-        nut(pr.size(), 0.0);
-    for (int i = 0; i <= nx; ++i) x[i] = i * grid.dx();
-    for (int k = 0; k <= nz; ++k) z[k] = k * grid.dz();
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t c = static_cast<std::size_t>(i) + nx * (j + static_cast<std::size_t>(ny) * k);
-          vel[3 * c] = 0.5 * (flow.u()(i, j, k) + flow.u()(i + 1, j, k));
-          vel[3 * c + 1] = 0.5 * (flow.v()(i, j, k) + flow.v()(i, j + 1, k));
-          vel[3 * c + 2] = 0.5 * (flow.w()(i, j, k) + flow.w()(i, j, k + 1));
-          pr[c] = flow.p()(i, j, k);
-          if constexpr (Flow::has_nu_t) nut[c] = flow.nu_t()(i, j, k);
-        }
     const std::string name = "channel_" + std::to_string(snap++) + ".vtr";
-    ld::io::write_vtr(out / name, x, grid.y_faces(), z,
-                      {ld::io::VtkArray("velocity", std::span<const double>(vel), 3), ld::io::VtkArray("p", std::span<const double>(pr)),
-                       ld::io::VtkArray("nu_t", std::span<const double>(nut))});
+    ld::io::write_flow_vtr(out / name, flow);
     pvd.add(flow.time(), name);
     pvd.write();
   };

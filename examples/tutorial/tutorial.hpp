@@ -143,30 +143,21 @@ void write_grains_vtk(const fs::path& file, const Grains& grains) {
                      ld::io::VtkArray("global_id", q.template column<ld::dem::field::GlobalId>())});
 }
 
-/// The fluid velocity at cell centres as a VTK rectilinear grid, and the plane-averaged
-/// streamwise velocity profile u(y) as CSV. Index conventions: fluid/field.hpp.
+/// The fluid at cell centres as a VTK rectilinear grid (velocity, pressure, eddy viscosity),
+/// and the plane-averaged streamwise velocity profile u(y) as CSV. Index conventions:
+/// fluid/field.hpp.
 template <class Fluid>
 void write_fluid(const fs::path& dir, const Fluid& f) {
   const auto& gr = f.grid();
   const int nx = gr.nx(), ny = gr.ny(), nz = gr.nz();
-  std::vector<double> x(nx + 1), z(nz + 1), vel;
-  for (int i = 0; i <= nx; ++i) x[i] = i * gr.dx();
-  for (int k = 0; k <= nz; ++k) z[k] = k * gr.dz();
   ld::io::CsvTable profile({"y", "u_mean"});
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {  // faces i and i+1 of cell i (ghosts valid after a step)
-        vel.push_back(0.5 * (f.u()(i, j, k) + f.u()(i + 1, j, k)));
-        vel.push_back(0.5 * (f.v()(i, j, k) + f.v()(i, j + 1, k)));
-        vel.push_back(0.5 * (f.w()(i, j, k) + f.w()(i, j, k + 1)));
-      }
   for (int j = 0; j < ny; ++j) {
     double s = 0;
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i) s += f.u()(i, j, k);
     profile.add_row({gr.yc(j), s / (nx * nz)});
   }
-  ld::io::write_vtr(dir / "fluid.vtr", x, gr.y_faces(), z, {ld::io::VtkArray("velocity", vel, 3)});
+  ld::io::write_flow_vtr(dir / "fluid.vtr", f);
   profile.write(dir / "profile.csv");
 }
 

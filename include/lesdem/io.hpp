@@ -2,6 +2,7 @@
 // Umbrella for lesdem/io: atomic files, checkpoints, CSV, JSON, VTK, the examples' command line.
 #pragma once
 #include "lesdem/io/atomic_file.hpp"
+#include "lesdem/io/channel_vtk.hpp"
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/command_line.hpp"
 #include "lesdem/io/csv.hpp"

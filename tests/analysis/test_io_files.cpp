@@ -333,3 +333,65 @@ TEST_CASE("vti height map and a growing pvd series", "[analysis][io][vtk]") {
   CHECK(again.entries()[1].time == 0.5);
   CHECK_THROWS_AS(lesdem::io::write_vti(dir / "x.vti", img, {{"h", std::span<const double>(h).first(11)}}), lesdem::Error);
 }
+
+#include "lesdem/fluid/channel_flow.hpp"
+#include "lesdem/fluid/forcing/constant_pressure_gradient.hpp"
+#include "lesdem/fluid/sgs/smagorinsky.hpp"
+#include "lesdem/grid/channel_grid.hpp"
+#include "lesdem/io/channel_vtk.hpp"
+
+TEST_CASE("a channel flow's .vtr holds its face velocities averaged to the cells, p, nu_t and extra arrays",
+          "[analysis][io][vtk]") {
+  using Grid = lesdem::grid::ChannelGrid<lesdem::grid::UniformStretching>;
+  namespace fl = lesdem::fluid;
+  const int nx = 4, ny = 4, nz = 2;
+  auto vface = [&](int j) { return j > 0 && j < ny ? static_cast<double>(j) : 0.0; };  // 0 on the walls
+  auto fill = [&](auto& flow) {
+    // Interior values u = 1 + i + 10 j (face i), v = j between the walls, w = 100 k, p = the
+    // cell index; refresh() fills the periodic images (face nx = face 0) and nu_t.
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j <= ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          if (j < ny) flow.u()(i, j, k) = 1.0 + i + 10.0 * j, flow.w()(i, j, k) = 100.0 * k, flow.p()(i, j, k) = i + nx * (j + ny * k);
+          flow.v()(i, j, k) = vface(j);
+        }
+    flow.refresh();
+  };
+  const fl::FluidProperties water{1000.0, 1e-6};
+  fl::ChannelFlow<Grid, fl::sgs::Smagorinsky, fl::forcing::ConstantPressureGradient> les(Grid(0.04, 0.03, 0.02, nx, ny, nz), water, {}, {});
+  fill(les);
+  const std::vector<double> eps(static_cast<std::size_t>(nx * ny * nz), 0.7);
+  const fs::path f = scratch("flow.vtr");
+  lesdem::io::write_flow_vtr(f, les, {lesdem::io::VtkArray("eps", std::span<const double>(eps))});
+  const VtkFile v(f);
+  CHECK(v.has("WholeExtent=\"0 4 0 4 0 2\""));
+  const std::vector<double> y_faces(les.grid().y_faces().begin(), les.grid().y_faces().end());
+  CHECK(v.read<double>("y") == y_faces);
+  const auto vel = v.read<double>("velocity"), p = v.read<double>("p"), nut = v.read<double>("nu_t");
+  REQUIRE(vel.size() == static_cast<std::size_t>(3 * nx * ny * nz));
+  double nut_max = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const auto c = static_cast<std::size_t>(i + nx * (j + ny * k));
+        const double u_right = i + 1 < nx ? 2.0 + i + 10.0 * j : 1.0 + 10.0 * j;  // the last cell wraps to face 0
+        CHECK(vel[3 * c] == Approx(0.5 * (1.0 + i + 10.0 * j + u_right)));
+        CHECK(vel[3 * c + 1] == Approx(0.5 * (vface(j) + vface(j + 1))));
+        CHECK(vel[3 * c + 2] == Approx(50.0 * (k + (k + 1) % nz)));
+        CHECK(p[c] == static_cast<double>(c));
+        CHECK(nut[c] == les.nu_t()(i, j, k));
+        nut_max = std::max(nut_max, nut[c]);
+      }
+  CHECK(nut_max > 0.0);  // the sheared field has an eddy viscosity, and it is written
+  CHECK(v.read<double>("eps") == eps);
+  // Without an eddy viscosity there is no nu_t array; a wrongly sized extra array is refused.
+  fl::ChannelFlow<Grid, fl::sgs::None, fl::forcing::ConstantPressureGradient> dns(Grid(0.04, 0.03, 0.02, nx, ny, nz), water, {}, {});
+  fill(dns);
+  const fs::path g = scratch("dns.vtr");
+  lesdem::io::write_flow_vtr(g, dns);
+  CHECK_FALSE(VtkFile(g).has("Name=\"nu_t\""));
+  const fs::path h = scratch("bad_flow.vtr");
+  CHECK_THROWS_WITH(lesdem::io::write_flow_vtr(h, dns, {lesdem::io::VtkArray("eps", std::span<const double>(eps).first(5))}),
+                    Catch::Contains("'eps'"));
+  CHECK_FALSE(fs::exists(h));
+}
