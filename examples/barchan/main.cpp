@@ -54,6 +54,7 @@ struct Params {
   double d = 0.5e-3, rho_p = 2500.0, youngs = 5e6, poisson = 0.45, restitution = 0.1, friction = 0.6;
   double rolling = 0.05;  // mu_r of rolling::ConstantTorque (0 = none)
   double wall_friction = -1.0;  // grain-floor/lid/inlet Coulomb mu; < 0 = friction (the paper: one mu)
+  double pour_wall_friction = -1.0;  // the same during the pour only; < 0 = wall_friction
   double wall_rolling = -1.0;   // grain-floor/lid/inlet mu_r; < 0 = rolling
   std::string equations = "incompressible";  // or "volume-averaged" (eps in the fluid equations)
   std::string forces = "paper";  // or "paper+lift" (Saffman-Mei lift added)
@@ -152,6 +153,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   D("expansion_ratio", p.expansion_ratio), D("first_cell", p.first_cell), D("u_bulk", p.u_bulk);
   D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
   D("rolling", p.rolling), D("friction", p.friction), D("wall_friction", p.wall_friction), D("wall_rolling", p.wall_rolling);
+  D("pour_wall_friction", p.pour_wall_friction);
   D("restitution", p.restitution), D("youngs", p.youngs);
   D("d_spread", p.d_spread), D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
   D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
@@ -178,6 +180,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   ld::require_in_range("d_spread", p.d_spread, 0.0, 0.5, {true, false});
   ld::require_non_negative("t_spinup", p.t_spinup), ld::require_non_negative("t_pour", p.t_pour);
   ld::require_non_negative("t_hold", p.t_hold);
+  if (std::isnan(p.pour_wall_friction)) throw ld::Error("pour_wall_friction", "nan", "< 0 (= wall_friction) or >= 0");
   ld::require_positive("t_end", p.t_end), ld::require_positive("frame_dt", p.frame_dt);
   ld::require_positive("vtk_dt", p.vtk_dt), ld::require_positive("vtk_fluid_dt", p.vtk_fluid_dt);
   ld::require_positive("bed_bin", p.bed_bin), ld::require_positive("threshold", p.threshold);
@@ -367,26 +370,10 @@ void write_grains_vtp(const fs::path& path, const G& g, const std::vector<double
 
 template <class Flow>
 void write_fluid_vtr(const fs::path& path, const Flow& flow, const std::vector<double>* eps) {
-  const auto& grid = flow.grid();
-  const int nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
-  const std::size_t cells = static_cast<std::size_t>(nx) * ny * nz;
-  std::vector<double> x(nx + 1), z(nz + 1), vel(3 * cells), pr(cells), nut(cells), ep(cells, 1.0);
-  for (int i = 0; i <= nx; ++i) x[i] = i * grid.dx();
-  for (int k = 0; k <= nz; ++k) z[k] = k * grid.dz();
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = static_cast<std::size_t>(i) + nx * (j + static_cast<std::size_t>(ny) * k);
-        vel[3 * c] = 0.5 * (flow.u()(i, j, k) + flow.u()(i + 1, j, k));
-        vel[3 * c + 1] = 0.5 * (flow.v()(i, j, k) + flow.v()(i, j + 1, k));
-        vel[3 * c + 2] = 0.5 * (flow.w()(i, j, k) + flow.w()(i, j, k + 1));
-        pr[c] = flow.p()(i, j, k);
-        nut[c] = flow.nu_t()(i, j, k);
-      }
+  const std::size_t cells = static_cast<std::size_t>(flow.grid().nx()) * flow.grid().ny() * flow.grid().nz();
+  std::vector<double> ep(cells, 1.0);  // single-phase fields carry eps = 1
   if (eps && eps->size() == cells) ep = *eps;
-  ld::io::write_vtr(path, x, grid.y_faces(), z,
-                    {ld::io::VtkArray("velocity", std::span<const double>(vel), 3), ld::io::VtkArray("p", std::span<const double>(pr)),
-                     ld::io::VtkArray("nu_t", std::span<const double>(nut)), ld::io::VtkArray("eps", std::span<const double>(ep))});
+  ld::io::write_flow_vtr(path, flow, {ld::io::VtkArray("eps", std::span<const double>(ep))});
 }
 
 template <class G>
@@ -474,8 +461,15 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   std::vector<double> pile_profile_r, pile_profile_h;
 
   if (!resuming) {
-    // Phase 2: pour into a cone in still water and let it settle.
+    // Phase 2: pour into a cone in still water and let it settle (with the pour's own floor
+    // friction when one is set: the pile's shape, then the flow's floor).
     const double w0 = ld::wall_seconds();
+    const auto flow_law = grains.law();
+    if (p.pour_wall_friction >= 0) {
+      auto pour_law = flow_law;
+      pour_law.wall_friction = p.pour_wall_friction;
+      grains.set_law(pour_law);
+    }
     const double vp = M_PI * p.d * p.d * p.d / 6.0;
     const double h_fill = 3.0 * static_cast<double>(p.grains) * vp / (p.pour_packing * M_PI * p.pile_radius * p.pile_radius);
     ld::examples::barchan::Cone cone{ld::Vec3(p.pile_x, 0.0, 0.5 * p.lz), p.pile_radius, std::min(h_fill, 0.9 * p.ly)};
@@ -503,6 +497,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     ld::examples::barchan::save_grains(w, "pile", grains);
     w.write(pile_file);
     // Phase 3 starts: the spin-up field replaces the still water.
+    grains.set_law(flow_law);
     sim.fluid().load_checkpoint(spin.file);
     if (p.t_hold > 0) {
       // The pile held in place while the imposed field adjusts to it, then released at rest.
@@ -1091,7 +1086,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   params.set("lx", p.lx).set("ly", p.ly).set("lz", p.lz).set("nx", p.nx).set("ny", p.ny).set("nz", p.nz);
   params.set("expansion_ratio", p.expansion_ratio).set("first_cell", p.first_cell).set("u_bulk", p.u_bulk);
   params.set("d", p.d).set("rho_p", p.rho_p).set("youngs", p.youngs).set("poisson", p.poisson);
-  params.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction).set("rolling", p.rolling).set("wall_rolling", p.wall_rolling).set("dem_dt", p.dem_dt);
+  params.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction).set("pour_wall_friction", p.pour_wall_friction).set("rolling", p.rolling).set("wall_rolling", p.wall_rolling).set("dem_dt", p.dem_dt);
   params.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
   params.set("t_spinup", p.t_spinup).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
   params.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
@@ -1167,7 +1162,7 @@ int main(int argc, char** argv) {
       argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
       preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
-      "  rolling wall_rolling friction wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
+      "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate equations forces\n",
       [](const ld::io::CommandLine& cl) {

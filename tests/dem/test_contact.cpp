@@ -258,6 +258,37 @@ TEMPLATE_TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from t
   CHECK_THROWS_WITH(bad.validated(), Catch::Contains("wall_friction"));
 }
 
+TEST_CASE("set_law between steps: a block held by the floor's friction slides once it is lowered", "[dem][contact][friction]") {
+  // 20 deg incline: wall mu 0.5 holds the block (tan 20 deg = 0.36), then mu 0.2 lets it
+  // accelerate at g (sin - 0.2 cos); the stable step follows a stiffer law.
+  using Block = dem::System<dem::contact::HertzMindlin, dem::rolling::None, dem::rotation::None>;
+  const double g = 9.81, th = 20.0 * std::numbers::pi / 180.0, dt = 2e-6;
+  dem::contact::HertzMindlin law;
+  law.restitution = 0.3, law.wall_friction = 0.5;
+  dem::SystemConfig cfg;
+  cfg.walls.push_back(dem::PlaneWall::floor(0.0));
+  cfg.gravity = Vec3(g * std::sin(th), -g * std::cos(th), 0.0);
+  Block s(law, cfg);
+  s.add_grain(Vec3(0, kRadius * 0.999, 0), kRadius, kDensity);
+  for (int k = 0; k < 20000; ++k) s.step(dt);
+  CHECK(std::abs(s.particles().get<Velocity>(0).x()) < 1e-4);
+  const double dt_soft = s.stable_dt();
+  law.wall_friction = 0.2;
+  s.set_law(law);
+  CHECK(s.law().wall_friction == 0.2);
+  for (int k = 0; k < 10000; ++k) s.step(dt);  // the held tangential spring is capped anew
+  const double v0 = s.particles().get<Velocity>(0).x();
+  for (int k = 0; k < 10000; ++k) s.step(dt);
+  const double a = (s.particles().get<Velocity>(0).x() - v0) / (10000 * dt);
+  CHECK(a == Approx(g * (std::sin(th) - 0.2 * std::cos(th))).epsilon(0.01));
+  law.youngs_modulus *= 100.0;
+  s.set_law(law);
+  CHECK(s.stable_dt() < dt_soft);
+  law.wall_friction = std::nan("");
+  CHECK_THROWS_WITH(s.set_law(law), Catch::Contains("wall_friction"));
+  CHECK(s.law().wall_friction == 0.2);  // a refused law leaves the old one
+}
+
 TEST_CASE("A sliding sphere starts rolling without slip at 5/7 of its speed", "[dem][contact][friction]") {
   dem::contact::HertzMindlin law;
   law.friction = 0.3;

@@ -113,6 +113,14 @@ class System {
   double time() const { return time_; }                   ///< simulated time, s
   long long steps() const { return steps_; }              ///< steps taken
   const Contact& law() const { return law_; }             ///< the validated contact law
+  /// Replaces the contact law's parameters between steps (a pour with one floor friction, the
+  /// flow with another, as LIGGGHTS redefines a pair's coefficients mid-run); validated
+  /// (throws lesdem::Error, the law unchanged). Contact histories are kept: they are
+  /// displacements, capped anew by the next step's Coulomb limit. The stable time step follows.
+  void set_law(const Contact& law) {
+    law_ = law.validated();
+    crit_valid_ = false;
+  }
   const SystemConfig& config() const { return cfg_; }     ///< the validated configuration
   const NeighborList& neighbor_list() const { return list_; }  ///< the Verlet list of the last build
   const OutflowRecord& outflow() const { return outflow_; }    ///< grains removed by the outflow face
