@@ -25,7 +25,8 @@ def laws(theta, theta_c):
 
 
 # Display names of the series folders scripts/bedload-study writes (LESDEM_BEDLOAD_TAG).
-NAMES = {"base": "base", "coarse": "coarse grid", "rolling0": "no rolling resistance", "wide": "box 1.5 x wider and longer"}
+NAMES = {"base": "base", "coarse": "coarse grid", "rolling0": "no rolling resistance", "wide": "box 1.5 x wider and longer",
+         "lift": "with Saffman-Mei lift"}
 
 
 def main(runs, out_dir):
