@@ -94,7 +94,7 @@ def leak(run, threshold):
 def plot(rows, out_png, title):
     if not pl.have_matplotlib("the leak figure"):
         return False
-    plt = pl._MPL
+    import matplotlib.pyplot as plt  # the Agg backend: set by have_matplotlib
     t = np.array([0.5 * (r["t0"] + r["t1"]) for r in rows])
     width = 0.8 * np.min(np.diff([r["t0"] for r in rows] + [rows[-1]["t1"]]))
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
