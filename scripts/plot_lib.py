@@ -51,6 +51,18 @@ def have_matplotlib(what="plots"):
     return True
 
 
+def start_plot_script(argv, usage, what):
+    """The common start of an example's plot script, called as SCRIPT OUT_DIR [SCRIPTS_DIR]:
+    returns (OUT_DIR, matplotlib.pyplot). Prints `usage` and exits 2 without OUT_DIR; exits 0
+    with have_matplotlib's skip message when matplotlib is missing (plots never fail a run)."""
+    if len(argv) < 2:
+        print(usage)
+        sys.exit(2)
+    if not have_matplotlib(what):
+        sys.exit(0)
+    return argv[1], _MPL
+
+
 def read_csv(path):
     """Reads a CSV with a header line into {column: numpy array} (numbers; NaN if not)."""
     with open(path, newline="") as f:

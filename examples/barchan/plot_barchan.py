@@ -5,7 +5,7 @@ PDFs of their initial radius and angle (Figs. 10-11) and travel distances (Fig. 
 granular flux (Fig. 13), resultant force on a tracked grain (Fig. 14) and its PDFs per
 plane (Fig. 15), plus the settled pile's profile.
 
-usage: /usr/bin/python3 plot_barchan.py OUT_DIR SCRIPTS_DIR
+usage: /usr/bin/python3 plot_barchan.py OUT_DIR [SCRIPTS_DIR]   (SCRIPTS_DIR: where plot_lib.py is; default ../../scripts)
 """
 import glob
 import json
@@ -13,17 +13,13 @@ import os
 import re
 import sys
 
+sys.path.insert(0, sys.argv[2] if len(sys.argv) > 2 else
+                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import plot_lib as pl  # noqa: E402
+
 
 def main(argv):
-    if len(argv) < 3:
-        print(__doc__)
-        return 2
-    out, scripts = argv[1], argv[2]
-    sys.path.insert(0, scripts)
-    import plot_lib as pl
-    if not pl.have_matplotlib("barchan figures"):
-        return 0
-    plt = pl._MPL
+    out, plt = pl.start_plot_script(argv, __doc__, "barchan figures")
     import numpy as np
 
     with open(os.path.join(out, "summary.json")) as f:

@@ -3,23 +3,19 @@
 after the release (instantaneous; the shaded part is averaged), with the run's means and
 the empirical laws' q* at the mean theta.
 
-usage: /usr/bin/python3 plot_bedload.py OUT_DIR SCRIPTS_DIR
+usage: /usr/bin/python3 plot_bedload.py OUT_DIR [SCRIPTS_DIR]   (SCRIPTS_DIR: where plot_lib.py is; default ../../scripts)
 """
 import json
 import os
 import sys
 
+sys.path.insert(0, sys.argv[2] if len(sys.argv) > 2 else
+                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import plot_lib as pl  # noqa: E402
+
 
 def main(argv):
-    if len(argv) < 3:
-        print(__doc__)
-        return 2
-    out, scripts = argv[1], argv[2]
-    sys.path.insert(0, scripts)
-    import plot_lib as pl
-    if not pl.have_matplotlib("bed-load figure"):
-        return 0
-    plt = pl._MPL
+    out, plt = pl.start_plot_script(argv, __doc__, "bed-load figure")
     s = json.load(open(os.path.join(out, "summary.json")))
     d = pl.read_csv(os.path.join(out, "bedload_timeseries.csv"))
     t_skip = d["t"][-1] - s["averaged_seconds"]
