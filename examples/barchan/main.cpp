@@ -371,9 +371,9 @@ void write_grains_vtp(const fs::path& path, const G& g, const std::vector<double
 template <class Flow>
 void write_fluid_vtr(const fs::path& path, const Flow& flow, const std::vector<double>* eps) {
   const std::size_t cells = static_cast<std::size_t>(flow.grid().nx()) * flow.grid().ny() * flow.grid().nz();
-  std::vector<double> ep(cells, 1.0);  // single-phase fields carry eps = 1
-  if (eps && eps->size() == cells) ep = *eps;
-  ld::io::write_flow_vtr(path, flow, {ld::io::VtkArray("eps", std::span<const double>(ep))});
+  const bool have_eps = eps && eps->size() == cells;
+  const std::vector<double> ones(have_eps ? 0 : cells, 1.0);  // single-phase fields carry eps = 1
+  ld::io::write_flow_vtr(path, flow, {ld::io::VtkArray("eps", std::span<const double>(have_eps ? *eps : ones))});
 }
 
 template <class G>
