@@ -3,7 +3,7 @@
 many sit on the floor (centre within `--floor` of y = 0), grouped by their number of floor
 neighbours (centres closer than `--contact` in x-z), with the median speed and mean u_x of
 each group, and the footprint volume (h > 1.5 d) of the matching bed_N.vti. Dense floor
-patches that barely move are the jammed monolayer of docs/validation-barchan.md section 4d.
+patches that barely move are the jammed monolayer of docs/barchan-experiments.md (developed flow).
 Usage: barchan_floor_grains.py [--floor 3e-4] [--contact 5.5e-4] RUN_DIR [N ...]
 (N: snapshot numbers; default all). Needs numpy (Debian: /usr/bin/python3, python3-numpy)."""
 import argparse, glob, os, re, struct, sys

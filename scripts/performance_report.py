@@ -152,7 +152,7 @@ def averaged_section(out, reps):
         s.append(f"| averaged, {'flat bed' if shape == '1' else 'pile'} | 1e-{tol}{' (default)' if tol == '10' else ''} "
                  f"| {b['cg_iterations']:.1f} | {b['mass_residual']:.1e} | {b['real_time']:.1f} | {b['real_time'] / t0:.1f} |")
     s.append("\nA flat bed is solved exactly by the preconditioner (the plane-mean eps); over a local pile each decade of "
-             "tolerance costs 1.5-2 iterations. What this costs in the barchan: docs/validation-barchan.md 4f.\n")
+             "tolerance costs 1.5-2 iterations. What this costs in the barchan: docs/barchan-experiments.md (volume-averaged fluid equations).\n")
     return "\n".join(s)
 
 

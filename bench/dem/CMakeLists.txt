@@ -4,6 +4,6 @@ lesdem_add_bench(lesdem_bench_dem SMOKE "/1000/" SOURCES bench_dem.cpp)
 add_executable(lesdem_study_dem_accuracy study_dem_accuracy.cpp)
 target_link_libraries(lesdem_study_dem_accuracy PRIVATE lesdem::lesdem lesdem_warnings)
 # Study (not a benchmark): a packed floor patch pushed along a smooth floor, the probe of
-# docs/validation-barchan.md 4g; prints a markdown table (seconds).
+# docs/barchan-experiments.md (floor rolling resistance); prints a markdown table (seconds).
 add_executable(lesdem_study_floor_patch study_floor_patch.cpp)
 target_link_libraries(lesdem_study_floor_patch PRIVATE lesdem::lesdem lesdem_warnings)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Study (docs/validation-barchan.md 4g): a 12 x 12 hexagonal patch of the paper's grains
+// Study (docs/barchan-experiments.md, floor rolling resistance): a 12 x 12 hexagonal patch of the paper's grains
 // (d = 0.5 mm, touching) resting on a smooth floor, pushed by a horizontal force F on each
 // grain's centre (uniformly, or only on the upstream half, which then pushes the rest), for
 // 0.1 s. Prints the patch's mean speed for the floor's rolling resistance mu_r (0.05 = the

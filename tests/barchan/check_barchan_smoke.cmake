@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# After `lesdem-barchan --preset smoke --out OUT`: summary.json holds issue 6's keys with
+# After `lesdem-barchan --preset smoke --out OUT`: summary.json holds the README's keys with
 # sane values, every output exists, --resume continues the run, and a truncated checkpoint
 # is refused with an error naming the file; the volume-averaged equations run end to end.
 # Runs the smoke preset with extra arguments; a failure names `what` and prints stderr.

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Checks that lesdem-channel's summary.json holds the keys issue 3 lists.
+# Checks that lesdem-channel's summary.json holds the keys the example documents.
 file(READ ${SUMMARY} s)
 foreach(key preset cells steps simulated_time seconds_per_step re_tau u_bulk dns_compare
             u_plus_rel_l2 urms_peak_rel uv_peak_rel)
