@@ -25,3 +25,11 @@ foreach(area IN ITEMS grid fluid dem coupling stepper analysis stability verific
 endforeach()
 
 add_subdirectory(consumer)
+
+# The tree speaks of the project, not of when it was done: no working-day labels, session
+# numbers, dated headings or issue numbers in docs, comments or file names (what it looks for,
+# and what it leaves alone: scripts/check_docs_labels).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME docs.labels COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_docs_labels ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.labels PROPERTIES LABELS docs)
+endif()
