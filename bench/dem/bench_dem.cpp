@@ -4,7 +4,9 @@
 // 0.03 x 0.05 x 0.03 m for 40,000 grains (footprint scaled with N). The bed is poured and
 // settled once for up to 10,000 grains, cached as CSV in the working directory, and tiled
 // 2 x 2 or 4 x 4 in x and z for 40k and 160k (a periodic bed tiles into a settled bed).
-// Counters: particle-steps/s (and per core), contacts/s, pairs/s.
+// `_rolling` variants are the same bed with the barchan scene's rolling resistance
+// (rolling::ConstantTorque, mu_r = 0.05 grain-grain and grain-wall), which LIGGGHTS' bench
+// leaves out. Counters: particle-steps/s (and per core), contacts/s, pairs/s.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lesdem/dem.hpp"
@@ -19,6 +22,7 @@
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
 using Grains = dem::System<dem::contact::HertzMindlin>;
+using RollingGrains = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
 
 namespace {
 constexpr double kD = 0.5e-3, kRho = 2500.0, kDt = 5e-6, kLy = 0.05;
@@ -72,16 +76,25 @@ std::vector<Vec3> base_bed(std::size_t n, double l) {
   return x;
 }
 
+template <class G>
+std::unique_ptr<G> make_system(double lx, double lz) {
+  if constexpr (std::is_same_v<G, RollingGrains>)
+    return std::make_unique<G>(law(), config(lx, lz), dem::rolling::ConstantTorque{0.05});  // the barchan's mu_r
+  else
+    return std::make_unique<G>(law(), config(lx, lz));
+}
+
 /// A settled bed of n grains: 1000, 10000, or 10000 tiled 2x2 (40k) / 4x4 (160k).
-Grains& bed(std::size_t n) {
-  static std::vector<std::pair<std::size_t, std::unique_ptr<Grains>>> cache;
+template <class G = Grains>
+G& bed(std::size_t n) {
+  static std::vector<std::pair<std::size_t, std::unique_ptr<G>>> cache;
   for (auto& [m, s] : cache)
     if (m == n) return *s;
   const std::size_t n0 = n <= 10000 ? n : 10000;
   const int tiles = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n) / static_cast<double>(n0))));
   const double l0 = 0.03 * std::sqrt(static_cast<double>(n0) / 40000.0);
   const auto x0 = base_bed(n0, l0);
-  auto s = std::make_unique<Grains>(law(), config(l0 * tiles, l0 * tiles));
+  auto s = make_system<G>(l0 * tiles, l0 * tiles);
   s->particles().reserve(n);
   for (int a = 0; a < tiles; ++a)
     for (int b = 0; b < tiles; ++b)
@@ -98,23 +111,31 @@ void counters(benchmark::State& st, double items, const char* name) {
 }
 }  // namespace
 
-static void BM_dem_step(benchmark::State& st) {
-  Grains& s = bed(static_cast<std::size_t>(st.range(0)));
+template <class G>
+static void dem_step(benchmark::State& st) {
+  G& s = bed<G>(static_cast<std::size_t>(st.range(0)));
   for (auto _ : st) s.step(kDt);
   counters(st, static_cast<double>(s.size()), "particle_steps/s");
   st.counters["contacts_per_grain"] = static_cast<double>(s.contact_count()) / static_cast<double>(s.size());
   st.counters["max_speed"] = s.max_speed();
   st.counters["threads"] = lesdem::max_threads();
 }
+static void BM_dem_step(benchmark::State& st) { dem_step<Grains>(st); }
+static void BM_dem_step_rolling(benchmark::State& st) { dem_step<RollingGrains>(st); }
 BENCHMARK(BM_dem_step)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_dem_step_rolling)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-static void BM_dem_contacts(benchmark::State& st) {
-  Grains& s = bed(static_cast<std::size_t>(st.range(0)));
+template <class G>
+static void dem_contacts(benchmark::State& st) {
+  G& s = bed<G>(static_cast<std::size_t>(st.range(0)));
   for (auto _ : st) s.compute_forces();
   counters(st, static_cast<double>(s.contact_count()), "contacts/s");
   counters(st, static_cast<double>(s.neighbor_list().num_pairs()), "pairs/s");
 }
+static void BM_dem_contacts(benchmark::State& st) { dem_contacts<Grains>(st); }
+static void BM_dem_contacts_rolling(benchmark::State& st) { dem_contacts<RollingGrains>(st); }
 BENCHMARK(BM_dem_contacts)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_dem_contacts_rolling)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_dem_neighbour_build(benchmark::State& st) {
   Grains& s = bed(static_cast<std::size_t>(st.range(0)));

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// The two places grain indices change, at the end of a step: grains past the outflow face
+// are removed (and recorded), and every resort_interval steps the rest are put in Morton
+// order (neighbours close in memory). Both produce new_to_old, the storage order to keep.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "lesdem/dem/detail/grain_loops.hpp"
+#include "lesdem/dem/domain.hpp"
+#include "lesdem/dem/neighbor_list.hpp"
+
+namespace lesdem::dem {
+
+/// True when some grain centre lies past the outflow face.
+inline bool any_past_outflow(const Outflow& out, const double* x, std::size_t n, detail::GrainLoops loops) {
+  if (!out.enabled) return false;
+  const int ax = out.axis;
+  const double face = out.position;
+  return loops.sum("lesdem::dem::outflow_count", 0, static_cast<std::ptrdiff_t>(n), 0LL,
+                   [&](std::ptrdiff_t i) { return x[3 * i + ax] > face ? 1LL : 0LL; }) > 0;
+}
+
+/// Storage indices to keep, in order: all of [0, n) but, when `remove`, the grains past the
+/// outflow face, which are appended to `record` (id, mass, time) instead.
+inline std::vector<std::size_t> kept_grains(const Outflow& out, bool remove, const double* x, const std::uint64_t* gid,
+                                            const double* mass, std::size_t n, double time, OutflowRecord& record) {
+  std::vector<std::size_t> keep;
+  keep.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (remove && x[3 * i + out.axis] > out.position) {
+      record.ids.push_back(gid[i]);
+      record.masses.push_back(mass[i]);
+      record.times.push_back(time);
+    } else {
+      keep.push_back(i);
+    }
+  }
+  return keep;
+}
+
+/// Sorts `order` (storage indices) by the Morton key of the grain's cell in `list`'s grid,
+/// ties by global id: deterministic.
+inline void morton_sort(std::vector<std::size_t>& order, const NeighborList& list, const double* x,
+                        const std::uint64_t* gid, std::size_t n) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> key(n);
+  for (std::size_t i : order) key[i] = {list.morton_key(x + 3 * i), gid[i]};
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+}
+
+/// Per-grain wall histories (nw per grain) put in the new storage order.
+template <class History>
+void permute_wall_histories(std::vector<History>& wall_hist, const std::vector<std::size_t>& new_to_old, std::size_t nw) {
+  std::vector<History> wh(new_to_old.size() * nw);
+  for (std::size_t k = 0; k < new_to_old.size(); ++k)
+    for (std::size_t w = 0; w < nw; ++w) wh[k * nw + w] = wall_hist[new_to_old[k] * nw + w];
+  wall_hist.swap(wh);
+}
+
+}  // namespace lesdem::dem

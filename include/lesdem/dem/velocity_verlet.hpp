@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// The grain updates of velocity Verlet: the half kick (v += h a, with the external hook's
+// implicit drag and added mass; w += h T / I) and the drift (x += dt v, returning the
+// largest squared displacement since the last neighbour build), plus the hook's explicit
+// force added to the contact forces.
+#pragma once
+#include <cstddef>
+
+#include "lesdem/core/vec3.hpp"
+#include "lesdem/dem/detail/grain_loops.hpp"
+#include "lesdem/dem/external.hpp"
+
+namespace lesdem::dem {
+
+/// Grain columns the kick writes (omega, torque, inertia: null without rotation).
+struct KickColumns {
+  double* v = nullptr;              ///< velocities, 3 n
+  const double* force = nullptr;    ///< 3 n
+  const double* mass = nullptr;     ///< n
+  double* omega = nullptr;          ///< 3 n (rotation only)
+  const double* torque = nullptr;   ///< 3 n (rotation only)
+  const double* inertia = nullptr;  ///< n (rotation only)
+  std::size_t n = 0;                ///< grains
+};
+
+/// F += ext.force(i) for every grain (nothing unless External::has_force).
+template <class External>
+void add_external_forces(External& ext, double* F, std::size_t n, detail::GrainLoops loops) {
+  if constexpr (External::has_force) {
+    loops.for_each("lesdem::dem::external_force", 0, static_cast<std::ptrdiff_t>(n), [&](std::ptrdiff_t i) {
+      const Vec3 f = ext.force(static_cast<std::size_t>(i));
+      for (int d = 0; d < 3; ++d) F[3 * i + d] += f[d];
+    });
+  } else {
+    (void)ext, (void)F, (void)n, (void)loops;
+  }
+}
+
+/// Half kick of h seconds: v += h a (drag implicit), w += h T / I.
+template <bool Rotation, class External>
+void half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops) {
+  double* v = c.v;
+  const double* F = c.force;
+  const double* m = c.mass;
+  loops.for_each("lesdem::dem::kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    // Scalar components, no Vec3 temporaries: GCC spills those to the stack in pieces and
+    // reloads them across the pieces (a failed store forward stalls every grain).
+    double me = m[i], inv_m = 1.0 / me, gs = 1.0;
+    if constexpr (External::has_added_mass) {
+      me = ext.effective_mass(i);
+      inv_m = 1.0 / me, gs = m[i] * inv_m;
+    }
+    double* vi = v + 3 * i;
+    double a[3];
+    for (int d = 0; d < 3; ++d) a[d] = F[3 * i + d] * inv_m + gs * g[d];
+    if constexpr (External::has_drag) {
+      const double k = ext.drag_rate(i);
+      const Vec3 u = ext.drag_velocity(i);
+      const double cc = 1.0 / (1.0 + h * k), to_impulse = h * k * me;
+      Vec3 j;
+      for (int d = 0; d < 3; ++d) {
+        const double vn = (vi[d] + h * (a[d] + k * u[d])) * cc;
+        j[d] = to_impulse * (u[d] - vn);
+        vi[d] = vn;
+      }
+      ext.add_drag_impulse(i, j);
+    } else {
+      for (int d = 0; d < 3; ++d) vi[d] += h * a[d];
+    }
+    if constexpr (Rotation) {
+      const double s = h / c.inertia[i];
+      for (int d = 0; d < 3; ++d) c.omega[3 * i + d] += s * c.torque[3 * i + d];
+    }
+  });
+}
+
+/// x += dt v; returns the largest squared displacement from x_ref (3 n).
+inline double drift(double dt, double* x, const double* v, const double* x_ref, std::size_t n, detail::GrainLoops loops) {
+  return loops.max("lesdem::dem::drift", 0, static_cast<std::ptrdiff_t>(n), 0.0, [&](std::ptrdiff_t i) {
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      x[3 * i + d] += dt * v[3 * i + d];
+      const double u = x[3 * i + d] - x_ref[3 * i + d];
+      d2 += u * u;
+    }
+    return d2;
+  });
+}
+
+}  // namespace lesdem::dem

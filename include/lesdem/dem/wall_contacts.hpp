@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// Grain-wall contacts: the candidates of each plane wall (grains within r + skin of it at a
+// neighbour build, which cannot reach it before the next build), and the forces and torques
+// of one wall on its candidates, with the same law (its wall material) as grain-grain.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lesdem/core/vec3.hpp"
+#include "lesdem/dem/contact/contact_law.hpp"
+#include "lesdem/dem/contact_pass.hpp"
+#include "lesdem/dem/detail/grain_loops.hpp"
+#include "lesdem/dem/detail/pair_geometry.hpp"
+#include "lesdem/dem/domain.hpp"
+
+namespace lesdem::dem {
+
+/// Signed distance of the centre x (3 coordinates) from the wall, m (> 0 on the grains' side).
+inline double wall_distance(const PlaneWall& wall, const double* x) {
+  return (Eigen::Map<const Vec3>(x) - wall.point).dot(wall.normal);
+}
+
+/// Candidates of every wall (cand[w], in storage order) for grains at g.x within radius +
+/// skin of it; the wall history (wall_hist[i nw + w], when the law has one) of every other
+/// grain is reset.
+template <class History>
+void find_wall_candidates(const std::vector<PlaneWall>& walls, const GrainColumns& g, double skin,
+                          std::vector<std::vector<std::uint32_t>>& cand, History* wall_hist) {
+  cand.assign(walls.size(), {});
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const PlaneWall& wall = walls[w];
+    for (std::size_t i = 0; i < g.n; ++i) {
+      const double dist = wall_distance(wall, g.x + 3 * i);
+      if (dist < g.radius[i] + skin) cand[w].push_back(static_cast<std::uint32_t>(i));
+      else if constexpr (!std::is_empty_v<History>) wall_hist[i * walls.size() + w].reset();
+    }
+  }
+}
+
+/// Adds the force (and torque with rotation) of wall `w` on its candidates `cand` to F (T).
+/// wall_hist: nw histories per grain (null for a law without one).
+template <bool Rotation, class Contact, class Rolling>
+void add_wall_contacts(const std::vector<PlaneWall>& walls, std::size_t w, const std::vector<std::uint32_t>& cand,
+                       const GrainColumns& g, const Contact& law_in, const Rolling& rolling, double dt,
+                       typename Contact::history_type* wall_hist, detail::GrainLoops loops, double* F, double* T) {
+  using history_type = typename Contact::history_type;
+  constexpr bool has_history = !std::is_empty_v<history_type>;
+  const PlaneWall wall = walls[w];
+  const std::size_t nw = walls.size();
+  const double* x = g.x;
+  const double* v = g.v;
+  const double* rad = g.radius;
+  const double* mass = g.mass;
+  const Contact law = law_in;
+  loops.for_each("lesdem::dem::wall_contact", 0, static_cast<std::ptrdiff_t>(cand.size()), [&](std::ptrdiff_t c) {
+    const std::size_t i = cand[static_cast<std::size_t>(c)];
+    const double dist = wall_distance(wall, x + 3 * i), ri = rad[i];
+    history_type local{};
+    history_type& h = [&]() -> history_type& {
+      if constexpr (has_history) return wall_hist[i * nw + w]; else return local;
+    }();
+    if (dist >= ri) {
+      h.reset();
+      return;
+    }
+    ContactPoint cp = detail::wall_point(wall, dist, ri, mass[i], dt);
+    const Vec3& n = cp.normal;
+    const Vec3 vr = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]) - wall.velocity;
+    [[maybe_unused]] double a = 0.0;
+    [[maybe_unused]] Vec3 wi;
+    if constexpr (Rotation) {
+      wi = Eigen::Map<const Vec3>(g.omega + 3 * i);
+      a = ri - 0.5 * cp.overlap;
+      detail::set_relative_motion(cp, vr, a * wi.cross(n));
+    } else {
+      detail::set_relative_motion(cp, vr);
+    }
+    const ContactForce cf = law.force(cp, h);
+    Eigen::Map<Vec3>(F + 3 * i) += cf.fn * n + cf.ft;
+    if constexpr (Rotation) {
+      Vec3 tq = -a * n.cross(cf.ft);
+      if constexpr (Rolling::enabled) tq += rolling.torque(cp, cf.fn, wi, 1.0 / g.inertia[i]);
+      Eigen::Map<Vec3>(T + 3 * i) += tq;
+    }
+  });
+}
+
+}  // namespace lesdem::dem
