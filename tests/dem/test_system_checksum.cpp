@@ -134,14 +134,16 @@ RunDigest run_draining_bed(int threads) {
 }  // namespace
 
 TEST_CASE("A draining, rolling bed ends in the stored state, bit for bit", "[dem][checksum]") {
-  // Stored from the run before System was split along its seams (see the file comment).
+  // Stored from the run before System was split along its seams (see the file comment). The
+  // rolling digests were stored anew when the rolling torque's cap became one division
+  // (the same formula, rounded differently).
   struct Expected {
     bool rolling;
     int threads;
     std::uint64_t state;
   };
   const Expected expected[] = {{false, 1, 0x8748d97b714cf10bull}, {false, 2, 0xefb4a71f0c7682f0ull},
-                                {true, 1, 0xe755073b8f81f5e8ull}, {true, 2, 0xe755073b8f81f5e8ull}};
+                                {true, 1, 0xfccba4cd738fbc2dull}, {true, 2, 0xfccba4cd738fbc2dull}};
   for (const auto& e : expected) {
     const RunDigest r = e.rolling ? run_draining_bed<dem::rolling::ConstantTorque>(e.threads)
                                   : run_draining_bed<dem::rolling::None>(e.threads);

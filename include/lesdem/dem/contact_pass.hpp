@@ -21,6 +21,7 @@
 #include "lesdem/dem/detail/grain_loops.hpp"
 #include "lesdem/dem/detail/pair_geometry.hpp"
 #include "lesdem/dem/neighbor_list.hpp"
+#include "lesdem/dem/rolling/rolling_resistance.hpp"
 
 namespace lesdem::dem {
 
@@ -197,7 +198,7 @@ class ContactPass {
           const Vec3 nxft = n.cross(cf.ft);
           Vec3 tqi = -ai * nxft, tqj = -aj * nxft;
           if constexpr (Rolling::enabled) {
-            const Vec3 tr = rl.torque(cp, cf.fn, wi - wj, 1.0 / inertia[i] + 1.0 / inertia[j]);
+            const Vec3 tr = rl.torque(cp, cf.fn, wi - wj, ReducedInertia{inertia[i] * inertia[j], inertia[i] + inertia[j]});
             tqi += tr, tqj -= tr;
           }
           for (int c = 0; c < 3; ++c) bt.ti[c][q] = tqi[c], bt.tj[c][q] = tqj[c];

@@ -16,6 +16,7 @@
 #include "lesdem/dem/detail/grain_loops.hpp"
 #include "lesdem/dem/detail/pair_geometry.hpp"
 #include "lesdem/dem/domain.hpp"
+#include "lesdem/dem/rolling/rolling_resistance.hpp"
 
 namespace lesdem::dem {
 
@@ -83,7 +84,7 @@ void add_wall_contacts(const std::vector<PlaneWall>& walls, std::size_t w, const
     Eigen::Map<Vec3>(F + 3 * i) += cf.fn * n + cf.ft;
     if constexpr (Rotation) {
       Vec3 tq = -a * n.cross(cf.ft);
-      if constexpr (Rolling::enabled) tq += rolling.torque(cp, cf.fn, wi, 1.0 / g.inertia[i]);
+      if constexpr (Rolling::enabled) tq += rolling.torque(cp, cf.fn, wi, ReducedInertia{g.inertia[i], 1.0});
       Eigen::Map<Vec3>(T + 3 * i) += tq;
     }
   });

@@ -27,18 +27,21 @@ struct ConstantTorque {
     return *this;
   }
   /// Torque on grain i, N m: -min(mu_r R* |F_n|, cap) w_r / |w_r| (mu_r: wall_coefficient on a
-  /// wall when it is set, else coefficient).
+  /// wall when it is set, else coefficient), cap = I* |w_r| / dt.
   /// \param cp the contact (normal, effective radius R*, time step)
   /// \param fn normal force magnitude, N
   /// \param omega_rel w_i - w_j (w_i for a wall), rad/s
-  /// \param inv_inertia_sum 1/I_i + 1/I_j (1/I_i for a wall), 1/(kg m^2)
-  Vec3 torque(const ContactPoint& cp, double fn, const Vec3& omega_rel, double inv_inertia_sum) const {
+  /// \param inertia the reduced moment of inertia I* of the contact
+  Vec3 torque(const ContactPoint& cp, double fn, const Vec3& omega_rel, const ReducedInertia& inertia) const {
+    // t / |w_r| = min(T_max / w, I* / dt) = min(T_max dt den, w num) / (w dt den): one
+    // division, and no branch (the contact loop stays vectorised); w = 0 gives w_r = 0.
     const Vec3 wr = omega_rel - omega_rel.dot(cp.normal) * cp.normal;
-    const double w = wr.norm();
-    if (w == 0.0) return Vec3::Zero();
-    const double cap = w / (cp.dt * inv_inertia_sum);
-    const double t = std::min(grain_or_wall(cp, coefficient, wall_coefficient) * cp.r_eff * std::abs(fn), cap);
-    return (-t / w) * wr;
+    const double w = std::sqrt(wr.squaredNorm());
+    const double ws = w > 0.0 ? w : 1.0;
+    const double t_max = grain_or_wall(cp, coefficient, wall_coefficient) * cp.r_eff * std::abs(fn);
+    const double dt_den = cp.dt * inertia.den;
+    const double t_over_w = std::min(t_max * dt_den, ws * inertia.num) / (ws * dt_den);
+    return -t_over_w * wr;
   }
 };
 static_assert(RollingResistance<ConstantTorque>);

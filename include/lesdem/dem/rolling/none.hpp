@@ -9,7 +9,7 @@ struct None {
   using category = rolling_resistance_tag;
   static constexpr bool enabled = false;  ///< compiled out of the contact kernel
   None validated() const { return *this; }  ///< nothing to check
-  Vec3 torque(const ContactPoint&, double, const Vec3&, double) const { return Vec3::Zero(); }  ///< zero, N m
+  Vec3 torque(const ContactPoint&, double, const Vec3&, const ReducedInertia&) const { return Vec3::Zero(); }  ///< zero, N m
 };
 static_assert(RollingResistance<None>);
 }  // namespace lesdem::dem::rolling
