@@ -5,6 +5,7 @@
 // The label names the loop (as Cabana labels regions), for profilers and timers.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <string_view>
 #include <utility>
@@ -92,15 +93,25 @@ template <class T, class Kernel, class Combine = std::plus<T>>
 T parallel_reduce(std::string_view label, std::ptrdiff_t begin, std::ptrdiff_t end, T init,
                   Kernel&& kernel, Combine combine = {}) {
   const int nt = std::max(1, max_threads());
+  auto reduce_into = [&](T* partial) {
+    const int used = parallel_blocks(label, begin, end, [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
+      T acc = init;
+      for (std::ptrdiff_t i = b; i < e; ++i) acc = combine(acc, kernel(i));
+      partial[t] = acc;
+    });
+    T total = init;
+    for (int t = 0; t < used; ++t) total = combine(total, partial[t]);
+    return total;
+  };
+  // Partials on the stack for up to 64 threads: the DEM reduces several times per step, and
+  // a heap allocation per call showed in its profile.
+  constexpr int stack_threads = 64;
+  if (nt <= stack_threads) {
+    std::array<T, stack_threads> partial;
+    return reduce_into(partial.data());
+  }
   std::vector<T> partial(static_cast<std::size_t>(nt), init);
-  const int used = parallel_blocks(label, begin, end, [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
-    T acc = init;
-    for (std::ptrdiff_t i = b; i < e; ++i) acc = combine(acc, kernel(i));
-    partial[static_cast<std::size_t>(t)] = acc;
-  });
-  T total = init;
-  for (int t = 0; t < used; ++t) total = combine(total, partial[static_cast<std::size_t>(t)]);
-  return total;
+  return reduce_into(partial.data());
 }
 
 /// Maximum over [begin, end) of kernel(i) (exact, so thread count does not matter).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The hook through which the outside world (the fluid) acts on grains during a DEM step
 // (concept ExternalForcing). Every part is opted in by a static flag and compiled out when
-// off, so NoExternal costs nothing. Calls happen inside parallel loops, one i per thread.
+// off, so NoExternal costs nothing. Calls happen inside parallel loops, one i per thread, and
+// each call may read or write grain i's own state only: a step handles grain by grain
+// (force(i) then the kick's calls for i, or the kick then the drift of i) in one pass.
 #pragma once
 #include <concepts>
 #include <cstddef>

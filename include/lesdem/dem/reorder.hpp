@@ -15,7 +15,8 @@
 
 namespace lesdem::dem {
 
-/// True when some grain centre lies past the outflow face.
+/// True when some grain centre lies past the outflow face (a pass over the grains; a step
+/// takes the answer from its drift pass instead).
 inline bool any_past_outflow(const Outflow& out, const double* x, std::size_t n, detail::GrainLoops loops) {
   if (!out.enabled) return false;
   const int ax = out.axis;

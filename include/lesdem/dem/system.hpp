@@ -23,6 +23,7 @@
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/parallel.hpp"
+#include "lesdem/core/timer.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/contact_pass.hpp"
@@ -113,6 +114,9 @@ class System {
   /// Verlet skin in use, m (fixed at the first neighbour build).
   double skin() const { return skin_; }
   long long rebuild_count() const { return rebuilds_; }  ///< neighbour-list builds so far
+  /// Wall time spent in neighbour rebuilds (moves, re-sorts, removals), s; not part of a
+  /// checkpoint (it restarts at 0 in a resumed run).
+  double rebuild_seconds() const { return rebuild_seconds_; }
   /// Grain-grain contacts (overlapping pairs) at the last force evaluation.
   std::size_t contact_count() const { return contacts_; }
   /// True when the last step removed or re-sorted grains; then permutation()[k] = old index of k.
@@ -194,15 +198,14 @@ class System {
       add_external_forces(ext);
       forces_valid_ = true;
     }
-    kick(0.5 * dt, ext);
-    const double disp2 = drift(dt);
-    if (!list_valid_ || 4.0 * disp2 > skin_ * skin_) rebuild(nullptr);
+    const DriftExtent moved = kick_and_drift<has_rotation>(0.5 * dt, dt, kick_columns(), p_.template data<field::Position>(), x_ref_.data(),
+                                                          cfg_.gravity, ext, cfg_.outflow.enabled ? cfg_.outflow.axis : -1, loops());
+    if (!list_valid_ || 4.0 * moved.disp2 > skin_ * skin_) rebuild(nullptr);
     compute_forces();
-    add_external_forces(ext);
-    kick(0.5 * dt, ext);
+    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), p_.template data<field::Force>(), cfg_.gravity, ext, loops());
     time_ += dt;
     ++steps_;
-    end_of_step();
+    end_of_step(cfg_.outflow.enabled && moved.lead > cfg_.outflow.position);
   }
 
   /// Saves the whole dynamic state (grains, neighbour list, contact and wall histories,
@@ -363,8 +366,7 @@ class System {
     dem::add_external_forces(ext, p_.template data<field::Force>(), p_.size(), loops());
   }
 
-  template <class External>
-  void kick(double h, External& ext) {
+  KickColumns kick_columns() {
     KickColumns c;
     c.v = p_.template data<field::Velocity>();
     c.force = p_.template data<field::Force>();
@@ -375,16 +377,13 @@ class System {
       c.inertia = p_.template data<field::Inertia>();
     }
     c.n = p_.size();
-    half_kick<has_rotation>(h, c, cfg_.gravity, ext, loops());
-  }
-
-  double drift(double dt) {
-    return dem::drift(dt, p_.template data<field::Position>(), p_.template data<field::Velocity>(), x_ref_.data(), p_.size(), loops());
+    return c;
   }
 
   /// Rebuilds list, wall candidates and carries histories. new_to_old maps current indices to
   /// the indices the old list used (nullptr: same indices, grains past the old size are new).
   void rebuild(const std::vector<std::size_t>* new_to_old) {
+    const double t0 = wall_seconds();
     const std::size_t n = p_.size();
     double* x = p_.template data<field::Position>();
     const double* rad = p_.template data<field::Radius>();
@@ -416,13 +415,14 @@ class System {
     x_ref_.assign(x, x + 3 * n);
     list_valid_ = true;
     ++rebuilds_;
+    rebuild_seconds_ += wall_seconds() - t0;
   }
 
-  /// Outflow removal and periodic Morton re-sort (the only places indices change).
-  void end_of_step() {
+  /// Outflow removal (`remove`: some grain is past the outflow face) and periodic Morton
+  /// re-sort (the only places indices change).
+  void end_of_step(bool remove) {
     const std::size_t n = p_.size();
     const double* x = p_.template data<field::Position>();
-    const bool remove = any_past_outflow(cfg_.outflow, x, n, loops());
     const bool sort = cfg_.resort_interval > 0 && steps_ - last_sort_ >= cfg_.resort_interval;
     if (!remove && !sort) return;
     const std::uint64_t* gid = p_.template data<field::GlobalId>();
@@ -452,7 +452,7 @@ class System {
   ContactPass<Contact, Rolling, has_rotation> contacts_pass_;
   OutflowRecord outflow_;
   std::vector<std::size_t> perm_;
-  double time_ = 0.0, dt_ = 0.0, skin_ = 0.0;
+  double time_ = 0.0, dt_ = 0.0, skin_ = 0.0, rebuild_seconds_ = 0.0;
   mutable double crit_ = 0.0;
   mutable bool crit_valid_ = false;
   long long steps_ = 0, rebuilds_ = 0, last_sort_ = 0;

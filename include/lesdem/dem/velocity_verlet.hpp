@@ -2,9 +2,12 @@
 // The grain updates of velocity Verlet: the half kick (v += h a, with the external hook's
 // implicit drag and added mass; w += h T / I) and the drift (x += dt v, returning the
 // largest squared displacement since the last neighbour build), plus the hook's explicit
-// force added to the contact forces.
+// force added to the contact forces. A step fuses them into two passes over the grains
+// (kick + drift, force + kick): one OpenMP region each instead of four, and each grain's
+// columns read once.
 #pragma once
 #include <cstddef>
+#include <limits>
 
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/detail/grain_loops.hpp"
@@ -36,56 +39,106 @@ void add_external_forces(External& ext, double* F, std::size_t n, detail::GrainL
   }
 }
 
-/// Half kick of h seconds: v += h a (drag implicit), w += h T / I.
+/// Half kick of grain i by h seconds: v += h a (drag implicit), w += h T / I.
 template <bool Rotation, class External>
-void half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops) {
-  double* v = c.v;
+inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3& g, External& ext) {
   const double* F = c.force;
   const double* m = c.mass;
-  loops.for_each("lesdem::dem::kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    // Scalar components, no Vec3 temporaries: GCC spills those to the stack in pieces and
-    // reloads them across the pieces (a failed store forward stalls every grain).
-    double me = m[i], inv_m = 1.0 / me, gs = 1.0;
-    if constexpr (External::has_added_mass) {
-      me = ext.effective_mass(i);
-      inv_m = 1.0 / me, gs = m[i] * inv_m;
+  // Scalar components, no Vec3 temporaries: GCC spills those to the stack in pieces and
+  // reloads them across the pieces (a failed store forward stalls every grain).
+  double me = m[i], inv_m = 1.0 / me, gs = 1.0;
+  if constexpr (External::has_added_mass) {
+    me = ext.effective_mass(i);
+    inv_m = 1.0 / me, gs = m[i] * inv_m;
+  }
+  double* vi = c.v + 3 * i;
+  double a[3];
+  for (int d = 0; d < 3; ++d) a[d] = F[3 * i + d] * inv_m + gs * g[d];
+  if constexpr (External::has_drag) {
+    const double k = ext.drag_rate(i);
+    const Vec3 u = ext.drag_velocity(i);
+    const double cc = 1.0 / (1.0 + h * k), to_impulse = h * k * me;
+    Vec3 j;
+    for (int d = 0; d < 3; ++d) {
+      const double vn = (vi[d] + h * (a[d] + k * u[d])) * cc;
+      j[d] = to_impulse * (u[d] - vn);
+      vi[d] = vn;
     }
-    double* vi = v + 3 * i;
-    double a[3];
-    for (int d = 0; d < 3; ++d) a[d] = F[3 * i + d] * inv_m + gs * g[d];
-    if constexpr (External::has_drag) {
-      const double k = ext.drag_rate(i);
-      const Vec3 u = ext.drag_velocity(i);
-      const double cc = 1.0 / (1.0 + h * k), to_impulse = h * k * me;
-      Vec3 j;
-      for (int d = 0; d < 3; ++d) {
-        const double vn = (vi[d] + h * (a[d] + k * u[d])) * cc;
-        j[d] = to_impulse * (u[d] - vn);
-        vi[d] = vn;
-      }
-      ext.add_drag_impulse(i, j);
-    } else {
-      for (int d = 0; d < 3; ++d) vi[d] += h * a[d];
-    }
-    if constexpr (Rotation) {
-      const double s = h / c.inertia[i];
-      for (int d = 0; d < 3; ++d) c.omega[3 * i + d] += s * c.torque[3 * i + d];
-    }
+    ext.add_drag_impulse(i, j);
+  } else {
+    for (int d = 0; d < 3; ++d) vi[d] += h * a[d];
+  }
+  if constexpr (Rotation) {
+    const double s = h / c.inertia[i];
+    for (int d = 0; d < 3; ++d) c.omega[3 * i + d] += s * c.torque[3 * i + d];
+  }
+}
+
+/// Half kick of h seconds of every grain.
+template <bool Rotation, class External>
+void half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops) {
+  loops.for_each("lesdem::dem::kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t i) {
+    kick_grain<Rotation>(static_cast<std::size_t>(i), h, c, g, ext);
   });
+}
+
+/// The hook's explicit force added to F, then the half kick, grain by grain in one pass (the
+/// same arithmetic as add_external_forces followed by half_kick: both touch grain i only).
+template <bool Rotation, class External>
+void force_and_half_kick(double h, const KickColumns& c, double* F, const Vec3& g, External& ext, detail::GrainLoops loops) {
+  loops.for_each("lesdem::dem::force_kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    if constexpr (External::has_force) {
+      const Vec3 f = ext.force(i);
+      for (int d = 0; d < 3; ++d) F[3 * i + d] += f[d];
+    }
+    kick_grain<Rotation>(i, h, c, g, ext);
+  });
+}
+
+/// What a drift pass reports: the largest squared displacement since the last neighbour
+/// build, and the largest coordinate along the outflow axis (-inf when there is none).
+struct DriftExtent {
+  double disp2 = 0.0;  ///< m^2
+  double lead = -std::numeric_limits<double>::infinity();  ///< m
+};
+
+/// x += dt v for grain i; its squared displacement from x_ref.
+inline double drift_grain(std::size_t i, double dt, double* x, const double* v, const double* x_ref) {
+  double d2 = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    x[3 * i + d] += dt * v[3 * i + d];
+    const double u = x[3 * i + d] - x_ref[3 * i + d];
+    d2 += u * u;
+  }
+  return d2;
 }
 
 /// x += dt v; returns the largest squared displacement from x_ref (3 n).
 inline double drift(double dt, double* x, const double* v, const double* x_ref, std::size_t n, detail::GrainLoops loops) {
-  return loops.max("lesdem::dem::drift", 0, static_cast<std::ptrdiff_t>(n), 0.0, [&](std::ptrdiff_t i) {
-    double d2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      x[3 * i + d] += dt * v[3 * i + d];
-      const double u = x[3 * i + d] - x_ref[3 * i + d];
-      d2 += u * u;
-    }
-    return d2;
-  });
+  return loops.max("lesdem::dem::drift", 0, static_cast<std::ptrdiff_t>(n), 0.0,
+                   [&](std::ptrdiff_t i) { return drift_grain(static_cast<std::size_t>(i), dt, x, v, x_ref); });
+}
+
+/// The first half kick (h) and the drift (dt) of velocity Verlet, grain by grain in one
+/// pass (the same arithmetic as half_kick then drift), with the extent of the move;
+/// `lead_axis` < 0: no outflow axis to watch.
+template <bool Rotation, class External>
+DriftExtent kick_and_drift(double h, double dt, const KickColumns& c, double* x, const double* x_ref, const Vec3& g,
+                           External& ext, int lead_axis, detail::GrainLoops loops) {
+  const DriftExtent none{};
+  return loops.reduce("lesdem::dem::kick_drift", 0, static_cast<std::ptrdiff_t>(c.n), none,
+      [&](std::ptrdiff_t ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        kick_grain<Rotation>(i, h, c, g, ext);
+        DriftExtent e;
+        e.disp2 = drift_grain(i, dt, x, c.v, x_ref);
+        if (lead_axis >= 0) e.lead = x[3 * i + static_cast<std::size_t>(lead_axis)];
+        return e;
+      },
+      [](const DriftExtent& a, const DriftExtent& b) {
+        return DriftExtent{a.disp2 < b.disp2 ? b.disp2 : a.disp2, a.lead < b.lead ? b.lead : a.lead};
+      });
 }
 
 }  // namespace lesdem::dem

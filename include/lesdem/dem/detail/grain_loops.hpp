@@ -34,6 +34,16 @@ struct GrainLoops {
     }
     return lesdem::parallel_reduce<T>(label, b, e, init, std::forward<K>(k));
   }
+  /// combine(...combine(init, k(b))..., k(e - 1)) per thread block, blocks combined in order.
+  template <class T, class K, class C>
+  T reduce(std::string_view label, std::ptrdiff_t b, std::ptrdiff_t e, T init, K&& k, C combine) const {
+    if (threads == 1) {
+      T acc = init;
+      for (std::ptrdiff_t i = b; i < e; ++i) acc = combine(acc, k(i));
+      return acc;
+    }
+    return lesdem::parallel_reduce<T>(label, b, e, init, std::forward<K>(k), combine);
+  }
   /// max(init, k(i) over [b, e)).
   template <class T, class K>
   T max(std::string_view label, std::ptrdiff_t b, std::ptrdiff_t e, T init, K&& k) const {
