@@ -165,7 +165,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk});
   const fs::path ckpt = out / "checkpoint.bin";
   if (!cl.resume().empty()) {
-    flow.load_checkpoint(fs::path(cl.resume()) / "checkpoint.bin");
+    ld::io::load_checkpoint(fs::path(cl.resume()) / "checkpoint.bin", flow);
   } else {
     flow.set_turbulent(p.u_bulk, p.u_tau_guess, p.amplitude, static_cast<std::uint64_t>(p.seed));
   }
@@ -212,7 +212,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
                       std::sqrt(std::abs(tw)), flow.driving_acceleration(), flow.kinetic_energy(), ld::wall_seconds() - wall0});
     }
     if (flow.time() >= next_ckpt) {
-      flow.save_checkpoint(ckpt);
+      ld::io::save_checkpoint(ckpt, flow);
       next_ckpt += p.checkpoint_every;
     }
     if (flow.time() >= next_vtk - 1e-12) {
@@ -228,7 +228,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   }
   progress.finish(flow.time(), flow.steps());
   if (flow.statistics().samples() == 0) flow.sample_statistics();
-  flow.save_checkpoint(ckpt);
+  ld::io::save_checkpoint(ckpt, flow);
   series.write(out / "timeseries.csv");
 
   // ---- profiles in wall units and the DNS comparison

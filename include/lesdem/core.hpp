@@ -6,4 +6,5 @@
 #include "lesdem/core/parallel.hpp"
 #include "lesdem/core/progress.hpp"
 #include "lesdem/core/timer.hpp"
+#include "lesdem/core/type_name.hpp"
 #include "lesdem/core/vec3.hpp"

@@ -80,7 +80,7 @@ TEST_CASE("checkpoint round trip is bit-exact for every record kind", "[analysis
   s.write(p);
   CHECK(fs::file_size(p) > 8 * s.u.size());
   const CheckpointReader r(p);
-  CHECK(r.version() == 1);
+  CHECK(r.version() == 2);
   CHECK(r.entries().size() == 10);
   CHECK(std::bit_cast<std::uint64_t>(r.get_double("time")) == std::bit_cast<std::uint64_t>(1.0 / 3.0));
   CHECK(r.get_int64("step") == -12345);
@@ -120,6 +120,17 @@ TEST_CASE("checkpoint refuses truncated files", "[analysis][io][checkpoint]") {
   write_bytes(t, std::vector<unsigned char>(full.begin(), full.end() - 1));
   CHECK_THROWS_WITH(CheckpointReader(t), Catch::Contains("truncated"));
   CHECK_THROWS_WITH(CheckpointReader(scratch("does_not_exist.ckpt")), Catch::Contains("cannot be opened"));
+}
+
+TEST_CASE("checkpoint refuses a file of an older format version, naming both versions", "[analysis][io][checkpoint]") {
+  const fs::path p = scratch("old_version.ckpt");
+  Sample().write(p);
+  auto b = read_bytes(p);
+  b[8] = 1;  // u32 format version after the 8-byte magic: the whole-scene records came with 2
+  write_bytes(p, b);
+  CHECK_THROWS_AS(CheckpointReader(p), lesdem::Error);
+  CHECK_THROWS_WITH(CheckpointReader(p), Catch::Contains("format version 1") && Catch::Contains("format version 2") &&
+                                             Catch::Contains("older lesdem") && Catch::Contains(p.string()));
 }
 
 TEST_CASE("checkpoint refuses any corrupted byte", "[analysis][io][checkpoint]") {

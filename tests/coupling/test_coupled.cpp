@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -297,6 +299,53 @@ TEST_CASE("the coupler's carried state round-trips through a checkpoint", "[coup
   CHECK(ra.get_double("coupling.last_dt") == rb.get_double("coupling.last_dt"));
   CHECK(rb.get_int64("coupling.sampler.has_prev") == 1);
   std::filesystem::remove(path), std::filesystem::remove(pa), std::filesystem::remove(pb);
+}
+
+TEST_CASE("a whole scene restarts bit-identically from its checkpoint; another scene type is refused by name",
+          "[coupling][stepper][checkpoint]") {
+  using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient, cp::force::AddedMass>;
+  using Scene = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  const StepperConfig cfg{.dem_dt = 1e-4, .fluid_dt = 0.0, .cfl = 0.5, .max_fluid_dt = 1e-3};
+  auto make = [] {
+    StillFluid f = still_fluid();
+    f.set_laminar(0.01);
+    return f;
+  };
+  auto scene = [&](Scene& s) {
+    for (int q = 0; q < 12; ++q) s.grains().add_grain(Vec3(0.002 + 0.0015 * q, 0.02 + 0.001 * (q % 3), 0.01), 2.5e-4, 2500.0);
+  };
+  Scene a(make, box_grains(0.02, 0.04, 0.02), {}, cfg);
+  scene(a);
+  for (int s = 0; s < 3; ++s) a.step();
+  const auto path = std::filesystem::temp_directory_path() / "lesdem_scene.ckpt";
+  io::save_checkpoint(path, a);
+  for (int s = 0; s < 4; ++s) a.step();
+  Scene b(make, box_grains(0.02, 0.04, 0.02), {}, cfg);  // built empty: the grains come from the file
+  io::load_checkpoint(path, b);
+  CHECK(b.steps() == 3);
+  for (int s = 0; s < 4; ++s) b.step();
+  CHECK(a.time() == b.time());
+  CHECK(a.grains().time() == b.grains().time());
+  CHECK(a.steps() == b.steps());
+  CHECK(a.last_dt() == b.last_dt());
+  CHECK(std::memcmp(a.fluid().u().data(), b.fluid().u().data(), a.fluid().u().size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(a.fluid().v().data(), b.fluid().v().data(), a.fluid().v().size() * sizeof(double)) == 0);
+  const auto& pa = a.grains().particles();
+  const auto& pb = b.grains().particles();
+  REQUIRE(pa.size() == pb.size());
+  CHECK(std::memcmp(pa.data<dem::field::Position>(), pb.data<dem::field::Position>(), 3 * pa.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(pa.data<dem::field::Velocity>(), pb.data<dem::field::Velocity>(), 3 * pa.size() * sizeof(double)) == 0);
+  // The same parts with one policy changed (no added mass) are another scene: refused, naming both types.
+  using Other = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient>>>;
+  Other c(make, box_grains(0.02, 0.04, 0.02), {}, cfg);
+  CHECK_THROWS_AS(io::load_checkpoint(path, c), lesdem::Error);
+  CHECK_THROWS_WITH(io::load_checkpoint(path, c), Catch::Contains("scene type") && Catch::Contains("AddedMass") &&
+                                                      Catch::Contains(path.string()));
+  CHECK(c.steps() == 0);
+  // A file that is not a whole-scene checkpoint (a fluid's own) is refused as such.
+  io::save_checkpoint(path, a.fluid());
+  CHECK_THROWS_WITH(io::load_checkpoint(path, b), Catch::Contains("not a whole-scene checkpoint"));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("rebinding one policy of a scene keeps the others", "[coupling][static]") {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lesdem/fluid.hpp"
+#include "lesdem/io/checkpoint.hpp"
 
 using namespace lesdem;
 using namespace lesdem::fluid;
@@ -148,10 +149,10 @@ TEST_CASE("restart from a checkpoint is bit-identical; damaged checkpoints are r
   Flow a(g, FluidProperties{});
   a.set_turbulent(0.294, 0.0168, 0.2);
   for (int s = 0; s < 3; ++s) a.step(a.stable_dt(0.5)), a.sample_statistics();
-  a.save_checkpoint(file);
+  io::save_checkpoint(file, a);
   for (int s = 0; s < 4; ++s) a.step(a.stable_dt(0.5)), a.sample_statistics();
   Flow b(g, FluidProperties{});
-  b.load_checkpoint(file);
+  io::load_checkpoint(file, b);
   CHECK(b.steps() == 3);
   for (int s = 0; s < 4; ++s) b.step(b.stable_dt(0.5)), b.sample_statistics();
   CHECK(a.time() == b.time());
@@ -164,12 +165,12 @@ TEST_CASE("restart from a checkpoint is bit-identical; damaged checkpoints are r
   const auto size = std::filesystem::file_size(file);
   std::filesystem::resize_file(file, size / 2);
   Flow c(g, FluidProperties{});
-  CHECK_THROWS_AS(c.load_checkpoint(file), lesdem::Error);
+  CHECK_THROWS_AS(io::load_checkpoint(file, c), lesdem::Error);
   CHECK(c.steps() == 0);
   // a checkpoint of another grid is refused
-  b.save_checkpoint(file);
+  io::save_checkpoint(file, b);
   Flow d(Geo(0.3, 0.05, 0.16, 16, 16, 8, grid::GeometricStretching{7.0}), FluidProperties{});
-  CHECK_THROWS_WITH(d.load_checkpoint(file), Catch::Contains("grid"));
+  CHECK_THROWS_WITH(io::load_checkpoint(file, d), Catch::Contains("grid"));
   std::filesystem::remove_all(dir);
 }
 

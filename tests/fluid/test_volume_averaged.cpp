@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lesdem/fluid.hpp"
+#include "lesdem/io/checkpoint.hpp"
 
 using namespace lesdem;
 using namespace lesdem::fluid;
@@ -138,9 +139,9 @@ TEMPLATE_TEST_CASE("volume-averaged restart carries eps and its rate: bit-identi
   a.set_void_fraction(eps_at(dt), dt);
   a.step(dt);
   const auto path = std::filesystem::temp_directory_path() / "lesdem_va_restart.bin";
-  a.save_checkpoint(path);
+  io::save_checkpoint(path, a);
   Averaged b = make();
-  b.load_checkpoint(path);
+  io::load_checkpoint(path, b);
   for (Averaged* f : {&a, &b}) {
     f->step(dt);
     f->set_void_fraction(eps_at(3 * dt), dt);

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <limits>
 #include <numbers>
 #include <span>
@@ -34,7 +33,6 @@
 #include "lesdem/fluid/sgs/subgrid_model.hpp"
 #include "lesdem/fluid/statistics.hpp"
 #include "lesdem/fluid/time/low_storage_rk3.hpp"
-#include "lesdem/io/checkpoint.hpp"
 
 namespace lesdem::fluid {
 
@@ -466,75 +464,77 @@ class ChannelFlow {
   const PhaseTimers& timers() const { return timers_; }
   PhaseTimers& timers() { return timers_; }  ///< wall time per phase (writable: reset)
 
-  /// Writes the fluid state atomically (io::CheckpointWriter); a run restored with
-  /// load_checkpoint continues bit-identically for the same thread count.
-  void save_checkpoint(const std::filesystem::path& path) const {
-    io::CheckpointWriter wr;
-    wr.put("fluid/kind", std::string("lesdem::fluid::ChannelFlow"));
-    wr.put("fluid/nx", std::int64_t{m_.nx});
-    wr.put("fluid/ny", std::int64_t{m_.ny});
-    wr.put("fluid/nz", std::int64_t{m_.nz});
-    wr.put("fluid/lx", m_.lx);
-    wr.put("fluid/ly", m_.ly);
-    wr.put("fluid/lz", m_.lz);
-    wr.put("fluid/yf", grid_.y_faces());
-    wr.put("fluid/time", time_);
-    wr.put("fluid/steps", std::int64_t{steps_});
-    wr.put("fluid/f_drive", f_drive_);
-    wr.put("fluid/target_ub", target_ub_);
-    wr.put("fluid/target_set", std::int64_t{target_set_ ? 1 : 0});
-    wr.put("fluid/u", u_.span());
-    wr.put("fluid/v", v_.span());
-    wr.put("fluid/w", w_.span());
-    wr.put("fluid/p", p_.span());
-    wr.put("fluid/stats/sums", stats_.sums());
-    wr.put("fluid/stats/samples", std::int64_t{stats_.samples()});
-    if constexpr (volume_averaged) va_.save(wr);
+  /// Writes the fluid state under `prefix` (Writer: io::CheckpointWriter, or any type with
+  /// its put overloads); a run restored with load continues bit-identically for the same
+  /// thread count. io::save_checkpoint(path, flow) writes it to a file of its own.
+  template <class Writer>
+  void save(Writer& wr, const std::string& prefix = "fluid/") const {
+    wr.put(prefix + "kind", std::string("lesdem::fluid::ChannelFlow"));
+    wr.put(prefix + "nx", std::int64_t{m_.nx});
+    wr.put(prefix + "ny", std::int64_t{m_.ny});
+    wr.put(prefix + "nz", std::int64_t{m_.nz});
+    wr.put(prefix + "lx", m_.lx);
+    wr.put(prefix + "ly", m_.ly);
+    wr.put(prefix + "lz", m_.lz);
+    wr.put(prefix + "yf", grid_.y_faces());
+    wr.put(prefix + "time", time_);
+    wr.put(prefix + "steps", std::int64_t{steps_});
+    wr.put(prefix + "f_drive", f_drive_);
+    wr.put(prefix + "target_ub", target_ub_);
+    wr.put(prefix + "target_set", std::int64_t{target_set_ ? 1 : 0});
+    wr.put(prefix + "u", u_.span());
+    wr.put(prefix + "v", v_.span());
+    wr.put(prefix + "w", w_.span());
+    wr.put(prefix + "p", p_.span());
+    wr.put(prefix + "stats/sums", stats_.sums());
+    wr.put(prefix + "stats/samples", std::int64_t{stats_.samples()});
+    if constexpr (volume_averaged) va_.save(wr, prefix + "va/");
     // the averaged projection starts its iterations from the last increment: a restart needs it
-    if constexpr (volume_averaged && implicit_y) wr.put("fluid/phi", phi_.span());
-    wr.write(path);
+    if constexpr (volume_averaged && implicit_y) wr.put(prefix + "phi", phi_.span());
   }
 
-  /// Restores a state written by save_checkpoint. Throws lesdem::Error for a damaged or
-  /// truncated file or one written for another grid; the state is untouched then.
-  void load_checkpoint(const std::filesystem::path& path) {
-    io::CheckpointReader rd(path);
-    rd.expect_string("fluid/kind", "lesdem::fluid::ChannelFlow");
+  /// Restores a state written by save (Reader: io::CheckpointReader). Throws lesdem::Error
+  /// for a missing record or one written for another grid; the state is untouched then. A
+  /// volume-averaged flow restored from a single-phase state starts at eps = 1.
+  template <class Reader>
+  void load(const Reader& rd, const std::string& prefix = "fluid/") {
+    std::string where;
+    if constexpr (requires { rd.path(); }) where = " in " + std::string(rd.path());
+    rd.expect_string(prefix + "kind", "lesdem::fluid::ChannelFlow");
     auto need = [&](const char* name, std::int64_t want) {
-      const auto got = rd.get_int64(name);
+      const auto got = rd.get_int64(prefix + name);
       if (got != want)
-        throw Error(std::string("checkpoint ") + name + " in " + path.string(), std::to_string(got),
-                    std::to_string(want) + " (this flow's grid)");
+        throw Error("checkpoint " + prefix + name + where, std::to_string(got), std::to_string(want) + " (this flow's grid)");
     };
-    need("fluid/nx", m_.nx);
-    need("fluid/ny", m_.ny);
-    need("fluid/nz", m_.nz);
-    const auto yf = rd.get_vector<double>("fluid/yf");
-    if (yf != grid_.y_faces() || rd.get_double("fluid/lx") != m_.lx || rd.get_double("fluid/lz") != m_.lz)
-      throw Error("checkpoint grid in " + path.string(), "different coordinates", "the grid of this flow");
+    need("nx", m_.nx);
+    need("ny", m_.ny);
+    need("nz", m_.nz);
+    const auto yf = rd.template get_vector<double>(prefix + "yf");
+    if (yf != grid_.y_faces() || rd.get_double(prefix + "lx") != m_.lx || rd.get_double(prefix + "lz") != m_.lz)
+      throw Error("checkpoint grid" + where, "different coordinates", "the grid of this flow");
     Field u = u_, v = v_, w = w_, p = p_;
-    rd.read_into("fluid/u", u.span());
-    rd.read_into("fluid/v", v.span());
-    rd.read_into("fluid/w", w.span());
-    rd.read_into("fluid/p", p.span());
+    rd.read_into(prefix + "u", u.span());
+    rd.read_into(prefix + "v", v.span());
+    rd.read_into(prefix + "w", w.span());
+    rd.read_into(prefix + "p", p.span());
     Statistics st(m_.ny);
-    rd.read_into("fluid/stats/sums", std::span<double>(st.sums()));
-    st.set_samples(rd.get_int64("fluid/stats/samples"));
-    time_ = rd.get_double("fluid/time");
-    steps_ = rd.get_int64("fluid/steps");
-    f_drive_ = rd.get_double("fluid/f_drive");
-    target_ub_ = rd.get_double("fluid/target_ub");
-    target_set_ = rd.get_int64("fluid/target_set") != 0;
+    rd.read_into(prefix + "stats/sums", std::span<double>(st.sums()));
+    st.set_samples(rd.get_int64(prefix + "stats/samples"));
+    const double time = rd.get_double(prefix + "time");
+    const auto steps = rd.get_int64(prefix + "steps");
+    const double f_drive = rd.get_double(prefix + "f_drive"), target_ub = rd.get_double(prefix + "target_ub");
+    const bool target_set = rd.get_int64(prefix + "target_set") != 0;
     if constexpr (volume_averaged) {
       // a single-phase state (e.g. a spin-up written by the incompressible solver) starts at eps = 1
       detail::VolumeAveraging va(m_, va_.options());
-      if (rd.contains("fluid/va/eps")) va.load(m_, rd);
+      if (rd.contains(prefix + "va/eps")) va.load(m_, rd, prefix + "va/");
       Field phi(m_.nx, m_.ny, m_.nz, Staggering::centre);
       if constexpr (implicit_y)
-        if (rd.contains("fluid/phi")) rd.read_into("fluid/phi", phi.span());
+        if (rd.contains(prefix + "phi")) rd.read_into(prefix + "phi", phi.span());
       va_ = std::move(va);
       phi_ = std::move(phi);
     }
+    time_ = time, steps_ = steps, f_drive_ = f_drive, target_ub_ = target_ub, target_set_ = target_set;
     u_ = std::move(u), v_ = std::move(v), w_ = std::move(w), p_ = std::move(p);
     stats_ = std::move(st);
     refresh();

@@ -21,7 +21,7 @@
 
 namespace lesdem::io {
 
-// File layout (version 1; all integers little-endian, the only byte order supported):
+// File layout (version 2; all integers little-endian, the only byte order supported):
 //   header : "LESDEMCK" (8 bytes) | u32 format version | u32 0x01020304 (byte-order tag)
 //            | u64 number of records
 //   record : u32 name length | name bytes (UTF-8, no terminator) | u8 element type
@@ -29,6 +29,10 @@ namespace lesdem::io {
 //   trailer: "LESDEMCE" (8 bytes) | u64 FNV-1a 64 of every byte before the trailer
 // Scalars are records of count 1 flagged as scalars (type codes 0x80 | element type), so a
 // scalar and a one-element array are distinct and a mismatch is reported.
+// Versions: 1 held a fluid's, a DEM's and a coupler's records in separate files stitched
+// together by each example; 2 holds whole scenes (CoupledStepper::save: the scene's type
+// name, its clock and every part). The byte layout is the same, the record sets are not:
+// files of another version are refused by name, never half-restored.
 
 /// Element type of a checkpoint record.
 enum class CheckpointType : std::uint8_t {
@@ -63,7 +67,7 @@ namespace detail {
 
 inline constexpr char checkpoint_magic[8] = {'L', 'E', 'S', 'D', 'E', 'M', 'C', 'K'};
 inline constexpr char checkpoint_end_magic[8] = {'L', 'E', 'S', 'D', 'E', 'M', 'C', 'E'};
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;
 inline constexpr std::uint32_t checkpoint_byte_order_tag = 0x01020304u;
 inline constexpr std::size_t checkpoint_header_bytes = 8 + 4 + 4 + 8;
 inline constexpr std::size_t checkpoint_trailer_bytes = 8 + 8;
@@ -351,7 +355,8 @@ class CheckpointReader {
     if (load<std::uint32_t>(12) != detail::checkpoint_byte_order_tag)
       fail("has a foreign byte order or a corrupt header", "a little-endian lesdem checkpoint");
     if (version_ != detail::checkpoint_version)
-      fail("has format version " + std::to_string(version_),
+      fail("has format version " + std::to_string(version_) +
+               (version_ < detail::checkpoint_version ? " (written by an older lesdem: its state cannot be restored, rerun)" : ""),
            "format version " + std::to_string(detail::checkpoint_version));
     if (std::memcmp(data_.data() + n - tb, detail::checkpoint_end_magic, 8) != 0)
       fail("is truncated or corrupt (no end marker LESDEMCE)", "a complete checkpoint");
@@ -399,5 +404,21 @@ class CheckpointReader {
   std::vector<Entry> entries_;
   std::uint32_t version_ = 0;
 };
+
+/// Writes `part` (anything with save(Writer&): a fluid, a DEM system, a whole
+/// CoupledStepper) to a checkpoint file of its own, atomically.
+template <class Part>
+void save_checkpoint(const std::filesystem::path& path, const Part& part) {
+  CheckpointWriter w;
+  part.save(w);
+  w.write(path);
+}
+/// Restores `part` from a file written by save_checkpoint (throws lesdem::Error naming the
+/// file for a missing, damaged or foreign one).
+template <class Part>
+void load_checkpoint(const std::filesystem::path& path, Part& part) {
+  const CheckpointReader r(path);
+  part.load(r);
+}
 
 }  // namespace lesdem::io

@@ -7,10 +7,14 @@
 // stepper is the bare solver.
 #pragma once
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/timer.hpp"
+#include "lesdem/core/type_name.hpp"
 #include "lesdem/coupling/coupler.hpp"
 #include "lesdem/coupling/coupling.hpp"
 
@@ -219,6 +223,42 @@ class CoupledStepper {
     }
     last_dt_ = dt;
     ++steps_;
+  }
+
+  /// Saves the whole scene: its type name, its clock (steps, last interval) and every part
+  /// (fluid under "fluid/", grains under "dem.", the coupler under "coupling."), so that a
+  /// scene of the same type and configuration restored with load() continues
+  /// bit-identically for the same thread count. Writer: io::CheckpointWriter (or any type
+  /// with its put overloads); io::save_checkpoint(path, sim) writes a file.
+  template <class Writer>
+  void save(Writer& w) const {
+    w.put("scene/type", type_name<CoupledStepper>());
+    w.put("scene/clock", std::vector<std::int64_t>{steps_, substeps_});
+    w.put("scene/last_dt", last_dt_);
+    if constexpr (has_fluid) fluid_.save(w, "fluid/");
+    if constexpr (has_grains) grains_.save(w, "dem.");
+    if constexpr (has_coupling) engine_.save(w, "coupling.");
+  }
+  /// Restores a scene written by save(). A state of another scene type (another policy in
+  /// any slot) is refused with a lesdem::Error naming both types before anything is read;
+  /// a missing or damaged record throws too, and the scene must then be rebuilt.
+  template <class Reader>
+  void load(const Reader& r) {
+    std::string where;
+    if constexpr (requires { r.path(); }) where = " in " + std::string(r.path());
+    const std::string want = type_name<CoupledStepper>();
+    if (!r.contains("scene/type"))
+      throw Error("checkpoint scene type" + where, "(missing: not a whole-scene checkpoint)", "a state written by CoupledStepper::save");
+    const std::string got = r.get_string("scene/type");
+    if (got != want)
+      throw Error("checkpoint scene type" + where, got, want + " (the type of the scene restoring it)");
+    const auto clock = r.template get_vector<std::int64_t>("scene/clock");
+    if (clock.size() != 2) throw Error("checkpoint record scene/clock" + where, std::to_string(clock.size()) + " values", "2");
+    const double last_dt = r.get_double("scene/last_dt");
+    if constexpr (has_fluid) fluid_.load(r, "fluid/");
+    if constexpr (has_grains) grains_.load(r, "dem.");
+    if constexpr (has_coupling) engine_.load(r, "coupling.");
+    steps_ = clock[0], substeps_ = static_cast<int>(clock[1]), last_dt_ = last_dt;
   }
 
   /// Steps until time() >= t_end (the last interval may overshoot by less than one step).

@@ -1,28 +1,15 @@
 // SPDX-License-Identifier: MIT
 // describe(sim, os): the resolved scene at start-up — the type of each part (so a user
 // sees exactly which policies were composed), the grid, the time steps and the grain count.
-// Type names come from the compiler (__PRETTY_FUNCTION__), so no policy needs boilerplate.
+// Type names come from the compiler (core/type_name.hpp), so no policy needs boilerplate.
 #pragma once
 #include <ostream>
 #include <string>
 #include <string_view>
 
-// In the global namespace: GCC spells T relative to the enclosing namespace of the probe.
-template <class T>
-constexpr std::string_view lesdem_type_name_probe() { return __PRETTY_FUNCTION__; }
+#include "lesdem/core/type_name.hpp"
 
 namespace lesdem {
-
-/// The compiler's spelling of T, fully qualified (GCC / Clang).
-template <class T>
-std::string type_name() {
-  std::string_view p = lesdem_type_name_probe<T>();
-  const auto b = p.find("T = ");
-  if (b == std::string_view::npos) return std::string(p);
-  p.remove_prefix(b + 4);
-  const auto e = p.find_first_of(";]");
-  return std::string(p.substr(0, e));
-}
 
 /// Prints the scene's parts, grid and time steps.
 template <class Sim>

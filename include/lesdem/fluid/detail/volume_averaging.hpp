@@ -182,19 +182,20 @@ class VolumeAveraging {
     ops::subtract_gradient(m, u, v, w, phi, c);
   }
 
-  /// Writes eps and the flag to a checkpoint writer (the rate follows from the next set()).
+  /// Writes eps and the flag to a checkpoint writer under `prefix` (the rate follows from
+  /// the next set()).
   template <class Writer>
-  void save(Writer& wr) const {
-    wr.put("fluid/va/eps", eps_.span());
-    wr.put("fluid/va/deps", deps_.span());
-    wr.put("fluid/va/has_eps", std::int64_t{has_eps_ ? 1 : 0});
+  void save(Writer& wr, const std::string& prefix) const {
+    wr.put(prefix + "eps", eps_.span());
+    wr.put(prefix + "deps", deps_.span());
+    wr.put(prefix + "has_eps", std::int64_t{has_eps_ ? 1 : 0});
   }
   /// Restores what save() wrote.
   template <class Reader>
-  void load(const Metrics& m, Reader& rd) {
-    rd.read_into("fluid/va/eps", eps_.span());
-    rd.read_into("fluid/va/deps", deps_.span());
-    has_eps_ = rd.get_int64("fluid/va/has_eps") != 0;
+  void load(const Metrics& m, const Reader& rd, const std::string& prefix) {
+    rd.read_into(prefix + "eps", eps_.span());
+    rd.read_into(prefix + "deps", deps_.span());
+    has_eps_ = rd.get_int64(prefix + "has_eps") != 0;
     faces(m);
   }
 
