@@ -411,7 +411,7 @@ class System {
     }
     [[maybe_unused]] history_type* wall_hist = nullptr;
     if constexpr (has_history) wall_hist = wall_hist_.data();
-    find_wall_candidates(cfg_.walls, g, skin_, wall_cand_, wall_hist);
+    find_wall_candidates(cfg_.walls, g, skin_, wall_cand_, wall_hist, loops());
     x_ref_.assign(x, x + 3 * n);
     list_valid_ = true;
     ++rebuilds_;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lesdem/core/parallel.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/contact_pass.hpp"
@@ -27,19 +28,37 @@ inline double wall_distance(const PlaneWall& wall, const double* x) {
 
 /// Candidates of every wall (cand[w], in storage order) for grains at g.x within radius +
 /// skin of it; the wall history (wall_hist[i nw + w], when the law has one) of every other
-/// grain is reset.
+/// grain is reset. On several threads each scans its block of grains and the blocks are
+/// joined in order: the same lists as one thread.
 template <class History>
 void find_wall_candidates(const std::vector<PlaneWall>& walls, const GrainColumns& g, double skin,
-                          std::vector<std::vector<std::uint32_t>>& cand, History* wall_hist) {
+                          std::vector<std::vector<std::uint32_t>>& cand, History* wall_hist, detail::GrainLoops loops) {
   cand.assign(walls.size(), {});
-  for (std::size_t w = 0; w < walls.size(); ++w) {
+  const std::size_t nw = walls.size();
+  auto scan = [&](std::size_t w, std::ptrdiff_t b, std::ptrdiff_t e, std::vector<std::uint32_t>& out) {
     const PlaneWall& wall = walls[w];
-    for (std::size_t i = 0; i < g.n; ++i) {
+    for (std::ptrdiff_t ii = b; ii < e; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
       const double dist = wall_distance(wall, g.x + 3 * i);
-      if (dist < g.radius[i] + skin) cand[w].push_back(static_cast<std::uint32_t>(i));
-      else if constexpr (!std::is_empty_v<History>) wall_hist[i * walls.size() + w].reset();
+      if (dist < g.radius[i] + skin) out.push_back(static_cast<std::uint32_t>(i));
+      else if constexpr (!std::is_empty_v<History>) wall_hist[i * nw + w].reset();
     }
+  };
+  const auto n = static_cast<std::ptrdiff_t>(g.n);
+  if (loops.threads == 1 || nw == 0) {
+    for (std::size_t w = 0; w < nw; ++w) scan(w, 0, n, cand[w]);
+    return;
   }
+  std::vector<std::vector<std::vector<std::uint32_t>>> part(nw);
+  for (auto& p : part) p.resize(static_cast<std::size_t>(loops.threads));
+  const int used = lesdem::parallel_blocks("lesdem::dem::wall_candidates", 0, n, [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
+    for (std::size_t w = 0; w < nw; ++w) scan(w, b, e, part[w][static_cast<std::size_t>(t)]);
+  });
+  for (std::size_t w = 0; w < nw; ++w)
+    for (int t = 0; t < used; ++t) {
+      const auto& p = part[w][static_cast<std::size_t>(t)];
+      cand[w].insert(cand[w].end(), p.begin(), p.end());
+    }
 }
 
 /// Adds the force (and torque with rotation) of wall `w` on its candidates `cand` to F (T).
