@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A handful of named scenes (OpenLB's BGKdynamics aliases), not every combination: the
 // reference paper's barchan scene and its pure-LES and pure-DEM halves. A user's own scene
-// is a type alias like these.
+// is a type alias like these. The barchan and bed-load examples both run PaperBarchan (and
+// its rebinds, e.g. `PaperBarchan::with_force<coupling::force::SaffmanMeiLift>`).
 #pragma once
 #include "lesdem/coupling.hpp"
 #include "lesdem/dem.hpp"
@@ -14,8 +15,11 @@ namespace lesdem::presets {
 using PaperGrid = grid::ChannelGrid<grid::GeometricStretching>;
 /// The paper's LES: WALE, bulk velocity held (as the experiments do).
 using PaperFluid = fluid::ChannelFlow<PaperGrid, fluid::sgs::Wale, fluid::forcing::ConstantFlowRate>;
-/// The paper's grains: Hertz-Mindlin with tangential history and rotation.
-using PaperGrains = dem::System<dem::contact::HertzMindlin>;
+/// The paper's grains: Hertz-Mindlin with tangential history and rotation, and a constant
+/// rolling torque. The paper names no rolling resistance; without one its 40,000 spheres
+/// poured as a column spread into a 3.9 mm mound instead of a cone (DESIGN.md section 5), and
+/// the examples' mu_r = 0.05 keeps the pile's shape (examples/barchan/README.md).
+using PaperGrains = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
 /// The paper's fluid forces (Alvarez & Franklin 2020, Sec. II).
 using PaperForces = coupling::Forces<coupling::force::Drag<coupling::drag::Gidaspow>, coupling::force::PressureGradient,
                                      coupling::force::ViscousStress, coupling::force::AddedMass>;

@@ -34,3 +34,46 @@ TEST_CASE("scene advisor rejects invalid input clearly", "[coupling][advisor]") 
   sc.viscosity = 0.0;
   CHECK_THROWS_AS(lesdem::advise(sc), lesdem::Error);
 }
+
+#include "lesdem/presets.hpp"
+
+TEST_CASE("advise(scene) reads its flags from the scene's type and its sizes from its state", "[coupling][advisor]") {
+  using namespace lesdem;
+  using Scene = presets::PaperBarchan;
+  // The paper's grid in a small box: two-sided grading, first cell 5.42e-5 m.
+  const presets::PaperGrid g(0.02, 0.05, 0.02, 8, 150, 8, grid::GeometricStretching{19.0});
+  auto fluid = [&] {
+    return presets::PaperFluid(g, fluid::FluidProperties{1000.0, 1e-6}, fluid::sgs::Wale{}, fluid::forcing::ConstantFlowRate{0.0});
+  };
+  dem::SystemConfig cfg;
+  cfg.domain.hi = Vec3(0.02, 0.05, 0.02);
+  cfg.domain.periodic = {true, false, true};
+  cfg.walls = {dem::PlaneWall::floor(0.0)};
+  Scene sim(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
+            StepperConfig{.dem_dt = 5e-6});
+  CHECK_THROWS_WITH(advise(sim, 0.0168), Catch::Contains("grains") && Catch::Contains("add the grains first"));
+  for (int q = 0; q < 4; ++q) sim.grains().add_grain(Vec3(0.004 * (q + 1), 0.01, 0.01), 2.5e-4, 2500.0);
+  const SceneDescription sc = describe_scene(sim, 0.0168);
+  CHECK(sc.grain_diameter == Approx(5e-4));
+  CHECK(sc.grain_density == Approx(2500.0));
+  CHECK(sc.has_added_mass);                  // from PaperForces, not copied by the caller
+  CHECK_FALSE(sc.has_lift);
+  CHECK_FALSE(sc.grid_bound_void_fraction);  // voidfraction::Kernel
+  CHECK(sc.min_cell_size == Approx(g.dy(0)));
+  CHECK(sc.max_cell_size == Approx(std::max({g.dx(), g.dz(), g.dy(75)})));
+  const SceneAdvice a = advise(sim, 0.0168);
+  CHECK(a.galileo == Approx(42.9).epsilon(0.005));
+  CHECK(a.shields == Approx(0.0384).epsilon(0.01));
+  CHECK(a.warnings.empty());  // added mass present, kernel spreading: nothing unsafe
+  // One policy changed in the type changes the advice: without added mass at s = 2.5, a warning.
+  using NoAddedMass = CoupledStepper<presets::PaperFluid, presets::PaperGrains,
+                                     coupling::TwoWay<coupling::voidfraction::Kernel,
+                                                      coupling::Forces<coupling::force::Drag<coupling::drag::Gidaspow>,
+                                                                       coupling::force::PressureGradient>>>;
+  NoAddedMass bare(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
+                   StepperConfig{.dem_dt = 5e-6});
+  bare.grains().add_grain(Vec3(0.01, 0.01, 0.01), 2.5e-4, 2500.0);
+  const SceneAdvice b = advise(bare, 0.0168);
+  REQUIRE(b.warnings.size() == 1);
+  CHECK(b.warnings[0].find("AddedMass") != std::string::npos);
+}

@@ -2,8 +2,12 @@
 // The scene advisor: the dimensionless groups of a grain-laden flow configuration and
 // plain-language advice on which effects matter and which numerical choices are unsafe.
 // Definitions follow PHYSICS.md and the reference paper (Alvarez & Franklin 2020).
+// advise(scene, u*) reads the flags from the scene's type (which forces, which spreading)
+// and the sizes from its state (grains, fluid, grid, steps), so no caller copies them.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +16,9 @@
 #include "lesdem/core/error.hpp"
 #include "lesdem/coupling/drag/schiller_naumann.hpp"
 #include "lesdem/coupling/drag/terminal_velocity.hpp"
+#include "lesdem/coupling/force/added_mass.hpp"
+#include "lesdem/coupling/force/saffman_mei_lift.hpp"
+#include "lesdem/dem/field.hpp"
 
 namespace lesdem {
 
@@ -114,6 +121,59 @@ inline SceneAdvice advise(const SceneDescription& sc) {
   if (sc.fluid_dt > 0 && sc.dem_dt > 0 && sc.dem_dt > sc.fluid_dt)
     a.warnings.push_back("DEM step larger than the fluid step: sub-cycling ratio < 1");
   return a;
+}
+
+/// The description of a built scene (a CoupledStepper with grains): grain diameter and
+/// density are the means over its grains, |g| the grains' gravity, the fluid's density and
+/// viscosity and the smallest and largest cell dimensions from its fluid and grid, the steps
+/// from its configuration (fluid_dt only when fixed), and the flags from its type: AddedMass
+/// or SaffmanMeiLift in its forces, a grid-bound void fraction (Centre, Divided). The
+/// friction velocity (m/s, >= 0) is the flow's, which the state does not know before it runs.
+/// Throws lesdem::Error for a scene without grains or with none added yet.
+template <class Sim>
+SceneDescription describe_scene(const Sim& sim, double friction_velocity) {
+  static_assert(Sim::has_grains, "lesdem::describe_scene / advise(scene): the advisor describes grains in a flow; "
+                                 "this scene has no grains");
+  SceneDescription sc;
+  const auto& gr = sim.grains();
+  const auto& pa = gr.particles();
+  if (pa.size() == 0) throw Error("advise(scene): grains in the scene", "0", "at least 1 (add the grains first)");
+  double d_sum = 0.0, rho_sum = 0.0;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    const double r = pa.template get<dem::field::Radius>(i);
+    d_sum += 2.0 * r;
+    rho_sum += pa.template get<dem::field::Mass>(i) / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+  }
+  const double n = static_cast<double>(pa.size());
+  sc.grain_diameter = d_sum / n;
+  sc.grain_density = rho_sum / n;
+  sc.gravity = gr.gravity().norm();
+  sc.friction_velocity = friction_velocity;
+  sc.dem_dt = sim.config().dem_dt;
+  if constexpr (Sim::has_fluid) {
+    const auto& f = sim.fluid();
+    sc.fluid_density = f.properties().density;
+    sc.viscosity = f.properties().viscosity;
+    const auto& g = f.grid();
+    double lo = std::min(g.dx(), g.dz()), hi = std::max(g.dx(), g.dz());
+    for (int j = 0; j < g.ny(); ++j) lo = std::min(lo, g.dy(j)), hi = std::max(hi, g.dy(j));
+    sc.min_cell_size = lo, sc.max_cell_size = hi;
+    sc.fluid_dt = sim.config().fluid_dt;
+  }
+  if constexpr (Sim::has_coupling) {
+    using C = typename Sim::coupling_type;
+    sc.grid_bound_void_fraction = C::void_fraction_type::grid_bound;
+    sc.has_added_mass = C::forces_type::template has<coupling::force::AddedMass>;
+    sc.has_lift = C::forces_type::template has<coupling::force::SaffmanMeiLift>;
+  }
+  return sc;
+}
+
+/// The advice for a built scene: advise(describe_scene(sim, friction_velocity)).
+template <class Sim>
+  requires requires(const Sim& s) { s.grains(); s.config(); }
+SceneAdvice advise(const Sim& sim, double friction_velocity) {
+  return advise(describe_scene(sim, friction_velocity));
 }
 
 }  // namespace lesdem
