@@ -1,19 +1,26 @@
 // SPDX-License-Identifier: MIT
 // The barchan example's own small pieces: the conical pouring region used to build the
-// initial pile, and the save/restore of a grain system's public state (positions,
-// velocities, spins, sizes, masses, global ids) in an io checkpoint archive.
+// initial pile, the save/restore of a grain system's public state (positions, velocities,
+// spins, sizes, masses, global ids) in an io checkpoint archive, and the settled pile read
+// back (its shape, its radial profile, the grain whose force series is followed).
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "lesdem/analysis/bed_height_map.hpp"
+#include "lesdem/analysis/dune_geometry.hpp"
+#include "lesdem/analysis/radial_profile.hpp"
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/field.hpp"
 #include "lesdem/dem/insertion/random.hpp"
 #include "lesdem/io/checkpoint.hpp"
+#include "lesdem/io/csv.hpp"
 
 namespace lesdem::examples::barchan {
 
@@ -92,6 +99,55 @@ double load_grains(const io::CheckpointReader& rd, const std::string& prefix, Gr
     g.particles().template get<dem::field::GlobalId>(k) = id[i];
   }
   return rd.get_double(prefix + "/time");
+}
+
+
+/// The settled pile the coupled run starts from, as stored under "pile" in pile.bin.
+struct InitialPile {
+  std::vector<std::uint64_t> ids;  ///< grain ids
+  std::vector<double> xyz;         ///< positions, interleaved x y z, m
+  analysis::DuneGeometry geometry; ///< its shape (height, L, W, centroid)
+};
+
+/// Reads the pile from `file` into `map` (rebuilt from it), measures it, and writes its bed
+/// (bed_pile.vti) and its radial profile about the centroid beside the cone of the same
+/// height (pile_profile.csv: rings of 1 mm out to 1.6 R) into `out`.
+inline InitialPile read_initial_pile(const std::filesystem::path& file, analysis::BedHeightMap& map, const analysis::DuneOptions& dopt,
+                                     double pile_radius, const std::filesystem::path& out) {
+  InitialPile pile;
+  const io::CheckpointReader rd(file);
+  pile.ids = rd.get_vector<std::uint64_t>("pile/id");
+  pile.xyz = rd.get_vector<double>("pile/position");
+  map.build(pile.xyz, rd.get_vector<double>("pile/radius"));
+  pile.geometry = analysis::measure_dune(map, dopt);
+  analysis::write_vti(out / "bed_pile.vti", map);
+  const double dr = 1e-3;
+  const auto nr = static_cast<std::size_t>(std::ceil(1.6 * pile_radius / dr));
+  const auto h = analysis::radial_profile(map, pile.geometry.centroid.x, pile.geometry.centroid.z, dr, nr);
+  double h_max = 0;
+  for (double v : map.heights()) h_max = std::max(h_max, v);
+  io::CsvTable prof({"r", "r_over_R", "h_mean", "cone_h"});
+  for (std::size_t b = 0; b < nr; ++b) {
+    const double r = (b + 0.5) * dr;
+    prof.add_row({r, r / pile_radius, h[b], std::max(0.0, h_max * (1.0 - r / pile_radius))});
+  }
+  prof.write(out / "pile_profile.csv");
+  return pile;
+}
+
+/// The grain whose force series is followed: on the pile's surface (not buried more than
+/// 0.6 d below the bed map), nearest the upstream periphery (x_c - 0.6 R) on the symmetry
+/// line; it starts upstream and is entrained toward the crest. d: grain diameter, m.
+inline std::uint64_t upstream_surface_grain(const InitialPile& pile, const analysis::BedHeightMap& map, double d, double pile_radius) {
+  double best = 1e300;
+  std::uint64_t id = 0;
+  for (std::size_t i = 0; i < pile.ids.size(); ++i) {
+    const double x = pile.xyz[3 * i], y = pile.xyz[3 * i + 1], z = pile.xyz[3 * i + 2];
+    if (y + 0.5 * d < map.height_at(x, z) - 0.6 * d) continue;  // buried
+    const double score = std::abs(x - (pile.geometry.centroid.x - 0.6 * pile_radius)) + std::abs(z - pile.geometry.centroid.z);
+    if (score < best) best = score, id = pile.ids[i];
+  }
+  return id;
 }
 
 }  // namespace lesdem::examples::barchan

@@ -23,14 +23,11 @@ namespace fs = std::filesystem;
 namespace ld = lesdem;
 namespace bl = lesdem::analysis::bedload;
 
-// ---- the scene: the barchan example's, one alias block --------------------------------------
-using Grid = ld::grid::ChannelGrid<ld::grid::GeometricStretching>;
-using Fluid = ld::fluid::ChannelFlow<Grid, ld::fluid::sgs::Wale, ld::fluid::forcing::ConstantFlowRate>;
-using Grains = ld::dem::System<ld::dem::contact::HertzMindlin, ld::dem::rolling::ConstantTorque>;
-using Coupling = ld::coupling::TwoWay<ld::coupling::voidfraction::Kernel,
-    ld::coupling::Forces<ld::coupling::force::Drag<ld::coupling::drag::Gidaspow>, ld::coupling::force::PressureGradient,
-                         ld::coupling::force::ViscousStress, ld::coupling::force::AddedMass>>;
-using Scene = ld::CoupledStepper<Fluid, Grains, Coupling>;
+// ---- the scene: the barchan example's, the paper's (include/lesdem/presets.hpp) ------------
+using Scene = ld::presets::PaperBarchan;
+using Grid = Scene::fluid_type::grid_type;
+using Fluid = Scene::fluid_type;
+using Grains = Scene::grains_type;
 // The same scene with a shear lift on every grain: `--set forces=paper+lift`.
 using SceneLift = Scene::with_force<ld::coupling::force::SaffmanMeiLift>;
 
@@ -106,6 +103,11 @@ Grains make_grains(const Params& p) {
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, -1.0});
 }
 
+// The run's phases end at their time; nothing stops them early.
+const auto no_stop = [](auto&, const std::string&) {};
+// The DEM's neighbour-list builds so far, for the progress line.
+std::string rebuilds(const Grains& g) { return "  rebuilds " + std::to_string(g.rebuild_count()); }
+
 struct Frame {
   double q = 0, h_bed = 0, tau_bed = 0, moving = 0;
 };
@@ -143,7 +145,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{0.0, p.first_cell});
   Sim sim([&] { return Fluid(grid, ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
-                               ld::fluid::forcing::ConstantFlowRate{0.0}); },
+                             ld::fluid::forcing::ConstantFlowRate{0.0}); },
             make_grains(p), typename Sim::coupling_type{},
             ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
   Grains& grains = sim.grains();
@@ -160,10 +162,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   for (const auto& sp : spheres) grains.add_grain(sp.centre, sp.radius, p.rho_p);
   {
     ld::ProgressReporter pr(std::cerr, 0.0, p.t_pour, p.preset + " pour", popt);
-    while (grains.time() < p.t_pour - 1e-12) {
-      sim.step();
-      pr.update(grains.time(), sim.steps(), "max speed " + std::to_string(grains.max_speed()) + " m/s");
-    }
+    ld::run(sim, p.t_pour, no_stop, [&](Sim& s) {
+      pr.update(grains.time(), s.steps(), "max speed " + std::to_string(grains.max_speed()) + " m/s" + rebuilds(grains));
+    });
     pr.finish(grains.time(), sim.steps());
   }
   const auto& pa = grains.particles();
@@ -182,10 +183,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double t_hold0 = sim.fluid().time();
   {
     ld::ProgressReporter pr(std::cerr, 0.0, p.t_hold, p.preset + " hold", popt);
-    while (sim.fluid().time() - t_hold0 < p.t_hold - 1e-12) {
-      sim.step();
-      pr.update(sim.fluid().time() - t_hold0, sim.steps(), "bed held, u_b " + std::to_string(sim.fluid().bulk_velocity()));
-    }
+    ld::run(sim, t_hold0 + p.t_hold, no_stop, [&](Sim& s) {
+      pr.update(s.time() - t_hold0, s.steps(), "bed held, u_b " + std::to_string(s.fluid().bulk_velocity()) + rebuilds(grains));
+    });
     pr.finish(sim.fluid().time() - t_hold0, sim.steps());
   }
   ld::examples::scale_grain_inertia(grains, 1e-5);
@@ -195,21 +195,16 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double t0 = sim.fluid().time(), w_run = ld::wall_seconds();
   ld::io::CsvTable series({"t", "q", "q_star", "h_bed", "tau_bed", "theta_bed", "moving_fraction", "u_bulk", "lid_tau"});
   std::vector<double> qs, taus, movs;
-  double next = 0.0;
   ld::ProgressReporter pr(std::cerr, 0.0, p.t_run, p.preset + " run", popt);
-  while (sim.fluid().time() - t0 < p.t_run - 1e-12) {
-    sim.step();
-    const double t = sim.fluid().time() - t0;
-    if (t + 1e-12 >= next) {
-      next += p.frame_dt;
-      const Frame f = measure(sim, p, phi_bulk);
-      if (!std::isfinite(f.q)) throw ld::Error("bed-load flux", "not finite", "a stable run (lower cfl or dem_dt)");
-      series.add_row({t, f.q, bl::einstein_number(f.q, s, g0, p.d), f.h_bed, f.tau_bed, bl::shields_number(f.tau_bed, s, g0, p.d),
-                      f.moving / static_cast<double>(n), sim.fluid().bulk_velocity(), sim.fluid().wall_shear_stress(ld::fluid::ChannelWall::top)});
-      if (t >= p.t_skip) qs.push_back(f.q), taus.push_back(f.tau_bed), movs.push_back(f.moving / static_cast<double>(n));
-      pr.update(t, sim.steps(), "q* " + std::to_string(bl::einstein_number(f.q, s, g0, p.d)));
-    }
-  }
+  ld::run(sim, t0 + p.t_run, no_stop, ld::every(p.frame_dt, [&](Sim& sm) {  // one frame every frame_dt
+    const double t = sm.time() - t0;
+    const Frame f = measure(sm, p, phi_bulk);
+    if (!std::isfinite(f.q)) throw ld::Error("bed-load flux", "not finite", "a stable run (lower cfl or dem_dt)");
+    series.add_row({t, f.q, bl::einstein_number(f.q, s, g0, p.d), f.h_bed, f.tau_bed, bl::shields_number(f.tau_bed, s, g0, p.d),
+                    f.moving / static_cast<double>(n), sm.fluid().bulk_velocity(), sm.fluid().wall_shear_stress(ld::fluid::ChannelWall::top)});
+    if (t >= p.t_skip) qs.push_back(f.q), taus.push_back(f.tau_bed), movs.push_back(f.moving / static_cast<double>(n));
+    pr.update(t, sm.steps(), "q* " + std::to_string(bl::einstein_number(f.q, s, g0, p.d)) + rebuilds(grains));
+  }, t0));
   pr.finish(sim.fluid().time() - t0, sim.steps());
   const double run_wall = ld::wall_seconds() - w_run;
   series.write(out / "bedload_timeseries.csv");
@@ -229,7 +224,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   j.set("q_star_cheng", bl::cheng(theta)).set("q_star_wong_parker_soulsby_threshold", bl::wong_parker(theta, theta_c));
   j.set("averaged_seconds", p.t_run - p.t_skip).set("frames_averaged", qs.size());
   j.set("seconds_per_simulated_second", run_wall / p.t_run).set("wall_seconds", ld::wall_seconds() - wall0);
-  j.set("threads", ld::max_threads());
+  j.set("threads", ld::max_threads()).set("dem_rebuilds", grains.rebuild_count());
   ld::examples::write_summary(out, j);
   ld::examples::run_python_plot("lesdem-bedload", LESDEM_BEDLOAD_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet)

@@ -3,6 +3,7 @@
 // error handling), freezing and releasing a grain bed, running a plot script with Debian's matplotlib (skipped with a message
 // when it is missing) and the summary.json write.
 #pragma once
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -91,6 +92,14 @@ void scale_grain_inertia(Grains& grains, double factor) {
   }
 }
 
+/// The median of v (the upper one for an even count; 0 for none).
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// Writes `j` as DIR/summary.json, atomically.
 inline void write_summary(const std::filesystem::path& dir, const io::JsonObject& j) {
   io::write_text_atomically(dir / "summary.json", j.str() + "\n");
 }

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// The single-phase spin-up of a channel flow, shared by the examples that impose a turbulent
+// field on grains: from a perturbed log law to t_end, checkpointed every few wall minutes and
+// reused when a finished one is found. Its wall time is kept beside the checkpoint (the
+// fluid's state holds only the fluid), so a spin-up continued over several sessions reports
+// the cost of all of them.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "lesdem/core/error.hpp"
+#include "lesdem/core/progress.hpp"
+#include "lesdem/core/timer.hpp"
+#include "lesdem/io/atomic_file.hpp"
+#include "lesdem/io/checkpoint.hpp"
+
+namespace lesdem::examples {
+
+/// What a spin-up does.
+struct SpinupOptions {
+  std::filesystem::path file;      ///< its checkpoint: reused when finished, continued when not
+  bool file_given = false;         ///< the file was named by the user: it must exist and load
+  double t_end = 1.0;              ///< s of flow
+  double u_bulk = 0.3, u_tau_guess = 0.02;  ///< m/s, the initial log law
+  std::uint64_t seed = 1;          ///< of the initial perturbations
+  double cfl = 0.5;                ///< on the advective limit only, as StepperConfig::cfl
+  double max_fluid_dt = 1.0;       ///< s
+  double checkpoint_minutes = 0;   ///< wall minutes between checkpoints (0: at the end only)
+  std::string label = "spin-up";   ///< of the progress line and the messages
+  ProgressOptions progress{};      ///< of the progress line
+};
+
+/// What it did.
+struct SpinupResult {
+  std::filesystem::path file;       ///< the checkpoint holding the spun-up field
+  double wall = 0, time = 0, u_tau = 0;  ///< wall s over all its sessions, simulated s, m/s
+  long long steps = 0;              ///< fluid steps of this session
+  bool reused = false;              ///< a finished spin-up was found and not stepped
+};
+
+/// The wall-seconds file kept beside a spin-up checkpoint.
+inline std::filesystem::path spinup_wall_file(const std::filesystem::path& f) { return f.string() + ".wall"; }
+/// The wall seconds a spin-up checkpoint has cost so far (0 when none are recorded).
+inline double read_spinup_wall(const std::filesystem::path& f) {
+  std::ifstream in(spinup_wall_file(f));
+  double w = 0.0;
+  return in >> w && std::isfinite(w) && w >= 0 ? w : 0.0;
+}
+/// Writes the flow's checkpoint and the wall seconds it has cost.
+template <class Flow>
+void save_spinup(const Flow& flow, const std::filesystem::path& f, double wall) {
+  io::save_checkpoint(f, flow);
+  std::ostringstream os;
+  os.precision(17);
+  os << wall << "\n";
+  io::write_text_atomically(spinup_wall_file(f), os.str());
+}
+
+/// Spins up the flow `make()` returns (a fluid at rest with the target bulk velocity) and
+/// leaves it in o.file. The step is min(stable_dt(cfl), max_fluid_dt), the coupled stepper's:
+/// cfl scales the advective limit only, never the viscous one.
+template <class Make>
+SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool quiet) {
+  namespace fs = std::filesystem;
+  SpinupResult r;
+  r.file = o.file;
+  double w0 = wall_seconds();
+  auto flow = make();
+  if (fs::exists(r.file)) {
+    try {
+      io::load_checkpoint(r.file, flow);
+      w0 -= read_spinup_wall(r.file);  // continuing: the earlier sessions' cost counts
+      if (flow.time() + 1e-12 >= o.t_end) {
+        r.reused = true;
+        r.time = flow.time();
+        r.u_tau = std::sqrt(std::abs(flow.wall_shear_stress()));
+        if (!quiet) log << o.label << ": reusing the spin-up field " << r.file << " (t = " << r.time << " s)\n";
+        return r;
+      }
+    } catch (const Error& e) {
+      if (o.file_given) throw;
+      if (!quiet) log << o.label << ": spin-up file not reusable (" << e.what() << "), recomputing\n";
+      flow = make();
+    }
+  } else if (o.file_given) {
+    throw Error("spinup_from", r.file.string(), "an existing spin-up checkpoint");
+  }
+  if (flow.time() == 0.0) flow.set_turbulent(o.u_bulk, o.u_tau_guess, 0.15, o.seed);
+  ProgressReporter progress(log, flow.time(), std::max(o.t_end, flow.time() + 1e-9), o.label + " spin-up", o.progress);
+  double next_ckpt = wall_seconds() + 60.0 * (o.checkpoint_minutes > 0 ? o.checkpoint_minutes : 1e9);
+  while (flow.time() < o.t_end - 1e-12) {
+    const double dt = std::min({flow.stable_dt(o.cfl), o.max_fluid_dt, o.t_end - flow.time() + 1e-15});
+    flow.step(dt);
+    if (!std::isfinite(flow.bulk_velocity())) throw Error("spin-up bulk velocity", "not finite", "a stable run: lower cfl");
+    if (wall_seconds() > next_ckpt) {
+      save_spinup(flow, r.file, wall_seconds() - w0);
+      next_ckpt += 60.0 * o.checkpoint_minutes;
+    }
+    char u[32];
+    std::snprintf(u, sizeof u, "%.4g", std::sqrt(std::abs(flow.wall_shear_stress())));
+    progress.update(flow.time(), flow.steps(), std::string("u_tau = ") + u + " m/s");
+  }
+  progress.finish(flow.time(), flow.steps());
+  save_spinup(flow, r.file, wall_seconds() - w0);
+  r.wall = wall_seconds() - w0;
+  r.time = flow.time();
+  r.steps = flow.steps();
+  r.u_tau = std::sqrt(std::abs(flow.wall_shear_stress()));
+  return r;
+}
+
+}  // namespace lesdem::examples

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// Mean velocity and Reynolds stresses on vertical lines of cells ("stations") of a channel
+// flow, accumulated over fluid samples: the paper's profiles of -u'v' along a dune's
+// symmetry plane over a fixed bed (its Fig. 8).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "lesdem/core/error.hpp"
+
+namespace lesdem::analysis {
+
+/// Sums of u, v, uu, vv, uv at the cell centres of the stations x = xs[q] (periodic in x) in
+/// the plane of cells containing z, every j; u and v are face values averaged to the centre.
+class StationStresses {
+ public:
+  /// The moments of one cell, m/s and m^2/s^2.
+  struct Moments {
+    double u_mean = 0, v_mean = 0;  ///< means
+    double uu = 0, vv = 0, uv = 0;  ///< covariances
+  };
+
+  /// \param grid the flow's grid (nx, ny, nz, dx, dz)
+  /// \param xs station positions, m (wrapped into the periodic length)
+  /// \param z the plane's position, m (clamped to the grid)
+  template <class Grid>
+  StationStresses(const Grid& grid, const std::vector<double>& xs, double z) : ny_(grid.ny()) {
+    if (xs.empty()) throw Error("StationStresses stations", "0", "at least 1");
+    const int nx = grid.nx();
+    k_ = std::clamp(static_cast<int>(std::floor(z / grid.dz())), 0, grid.nz() - 1);
+    for (double x : xs) i_.push_back(((static_cast<int>(std::floor(x / grid.dx())) % nx) + nx) % nx);
+    sums_.assign(5 * i_.size() * static_cast<std::size_t>(ny_), 0.0);
+  }
+
+  /// Adds the flow's current velocity (fluid.u(), fluid.v() with (i, j, k) access).
+  template <class Fluid>
+  void sample(const Fluid& f) {
+    for (std::size_t q = 0; q < i_.size(); ++q)
+      for (int j = 0; j < ny_; ++j) {
+        const int i = i_[q];
+        const double u = 0.5 * (f.u()(i, j, k_) + f.u()(i + 1, j, k_)), v = 0.5 * (f.v()(i, j, k_) + f.v()(i, j + 1, k_));
+        double* s = &sums_[5 * (q * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j))];
+        s[0] += u, s[1] += v, s[2] += u * u, s[3] += v * v, s[4] += u * v;
+      }
+    ++samples_;
+  }
+
+  long long samples() const { return samples_; }       ///< samples added
+  std::size_t stations() const { return i_.size(); }  ///< number of stations
+  int cell_x(std::size_t q) const { return i_[q]; }   ///< x cell of station q
+  int cell_z() const { return k_; }                   ///< z cell of the plane
+  /// The moments at station q, cell row j (over max(samples, 1)).
+  Moments at(std::size_t q, int j) const {
+    const double* s = &sums_[5 * (q * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j))];
+    const double n = static_cast<double>(std::max<long long>(samples_, 1));
+    Moments m;
+    m.u_mean = s[0] / n, m.v_mean = s[1] / n;
+    m.uu = s[2] / n - m.u_mean * m.u_mean, m.vv = s[3] / n - m.v_mean * m.v_mean, m.uv = s[4] / n - m.u_mean * m.v_mean;
+    return m;
+  }
+
+ private:
+  int ny_ = 0, k_ = 0;
+  std::vector<int> i_;
+  std::vector<double> sums_;
+  long long samples_ = 0;
+};
+
+}  // namespace lesdem::analysis
