@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The single-phase spin-up of a channel flow, shared by the examples that impose a turbulent
-// field on grains: from a perturbed log law to t_end, checkpointed every few wall minutes and
+// field on grains: from a perturbed log law to t_end (or from a developed field of the same
+// grid, a flow seed, for a short run after it), checkpointed every few wall minutes and
 // reused when a finished one is found. Its wall time is kept beside the checkpoint (the
 // fluid's state holds only the fluid), so a spin-up continued over several sessions reports
 // the cost of all of them.
@@ -20,6 +21,7 @@
 #include "lesdem/core/timer.hpp"
 #include "lesdem/io/atomic_file.hpp"
 #include "lesdem/io/checkpoint.hpp"
+#include "lesdem/io/flow_seed.hpp"
 
 namespace lesdem::examples {
 
@@ -33,6 +35,11 @@ struct SpinupOptions {
   double cfl = 0.5;                ///< on the advective limit only, as StepperConfig::cfl
   double max_fluid_dt = 1.0;       ///< s
   double checkpoint_minutes = 0;   ///< wall minutes between checkpoints (0: at the end only)
+  /// A developed field on the same grid (io/flow_seed.hpp) to start from instead of the
+  /// perturbed log law, when the file exists and its grid matches; then the spin-up runs
+  /// t_after_seed seconds of flow instead of t_end.
+  std::filesystem::path seed_file{};
+  double t_after_seed = 0.5;       ///< s of flow after a seed
   std::string label = "spin-up";   ///< of the progress line and the messages
   ProgressOptions progress{};      ///< of the progress line
 };
@@ -43,6 +50,7 @@ struct SpinupResult {
   double wall = 0, time = 0, u_tau = 0;  ///< wall s over all its sessions, simulated s, m/s
   long long steps = 0;              ///< fluid steps of this session
   bool reused = false;              ///< a finished spin-up was found and not stepped
+  bool seeded = false;              ///< it started from o.seed_file
 };
 
 /// The wall-seconds file kept beside a spin-up checkpoint.
@@ -73,11 +81,15 @@ SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool 
   r.file = o.file;
   double w0 = wall_seconds();
   auto flow = make();
+  // A seed on this grid replaces the slow transition from rest: the target is then the
+  // short run after it (a spin-up file written from the same seed is reused against it).
+  const bool seedable = !o.seed_file.empty() && fs::exists(o.seed_file) && io::flow_seed_matches(o.seed_file, flow);
+  const double t_end = seedable ? o.t_after_seed : o.t_end;
   if (fs::exists(r.file)) {
     try {
       io::load_checkpoint(r.file, flow);
       w0 -= read_spinup_wall(r.file);  // continuing: the earlier sessions' cost counts
-      if (flow.time() + 1e-12 >= o.t_end) {
+      if (flow.time() + 1e-12 >= t_end) {
         r.reused = true;
         r.time = flow.time();
         r.u_tau = std::sqrt(std::abs(flow.wall_shear_stress()));
@@ -92,11 +104,19 @@ SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool 
   } else if (o.file_given) {
     throw Error("spinup_from", r.file.string(), "an existing spin-up checkpoint");
   }
-  if (flow.time() == 0.0) flow.set_turbulent(o.u_bulk, o.u_tau_guess, 0.15, o.seed);
-  ProgressReporter progress(log, flow.time(), std::max(o.t_end, flow.time() + 1e-9), o.label + " spin-up", o.progress);
+  if (flow.time() == 0.0) {
+    if (seedable) {
+      io::read_flow_seed(o.seed_file, flow);
+      r.seeded = true;
+      if (!quiet) log << o.label << ": starting from the developed field " << o.seed_file << " (" << t_end << " s of flow after it)\n";
+    } else {
+      flow.set_turbulent(o.u_bulk, o.u_tau_guess, 0.15, o.seed);
+    }
+  }
+  ProgressReporter progress(log, flow.time(), std::max(t_end, flow.time() + 1e-9), o.label + " spin-up", o.progress);
   double next_ckpt = wall_seconds() + 60.0 * (o.checkpoint_minutes > 0 ? o.checkpoint_minutes : 1e9);
-  while (flow.time() < o.t_end - 1e-12) {
-    const double dt = std::min({flow.stable_dt(o.cfl), o.max_fluid_dt, o.t_end - flow.time() + 1e-15});
+  while (flow.time() < t_end - 1e-12) {
+    const double dt = std::min({flow.stable_dt(o.cfl), o.max_fluid_dt, t_end - flow.time() + 1e-15});
     flow.step(dt);
     if (!std::isfinite(flow.bulk_velocity())) throw Error("spin-up bulk velocity", "not finite", "a stable run: lower cfl");
     if (wall_seconds() > next_ckpt) {

@@ -6,5 +6,6 @@
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/command_line.hpp"
 #include "lesdem/io/csv.hpp"
+#include "lesdem/io/flow_seed.hpp"
 #include "lesdem/io/json.hpp"
 #include "lesdem/io/vtk.hpp"

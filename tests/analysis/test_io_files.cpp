@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "lesdem/io/checkpoint.hpp"
+#include "lesdem/io/flow_seed.hpp"
 
 namespace fs = std::filesystem;
 using lesdem::io::CheckpointReader;
@@ -405,4 +406,51 @@ TEST_CASE("a channel flow's .vtr holds its face velocities averaged to the cells
   CHECK_THROWS_WITH(lesdem::io::write_flow_vtr(h, dns, {lesdem::io::VtkArray("eps", std::span<const double>(eps).first(5))}),
                     Catch::Contains("'eps'"));
   CHECK_FALSE(fs::exists(h));
+}
+
+#include "lesdem/fluid/forcing/constant_flow_rate.hpp"
+#include "lesdem/fluid/sgs/wale.hpp"
+#include "lesdem/grid/stretching/geometric_stretching.hpp"
+
+TEST_CASE("a flow seed gives a fresh flow of the same grid its velocity to single precision, and refuses another grid",
+          "[analysis][io][seed]") {
+  using Grid = lesdem::grid::ChannelGrid<lesdem::grid::GeometricStretching>;
+  namespace fl = lesdem::fluid;
+  using Flow = fl::ChannelFlow<Grid, fl::sgs::Wale, fl::forcing::ConstantFlowRate>;
+  const fl::FluidProperties water{1000.0, 1e-6};
+  auto make = [&](int ny) { return Flow(Grid(0.04, 0.02, 0.02, 8, ny, 6, lesdem::grid::GeometricStretching{1.1}), water, {}, {}); };
+  Flow developed = make(12);
+  developed.set_turbulent(0.2, 0.012, 0.15, 7);
+  for (int s = 0; s < 5; ++s) developed.step(0.5 * developed.stable_dt(0.5));
+  const fs::path f = scratch("seed.bin");
+  lesdem::io::write_flow_seed(f, developed);
+
+  Flow fresh = make(12);
+  REQUIRE(lesdem::io::flow_seed_matches(f, fresh));
+  lesdem::io::read_flow_seed(f, fresh);
+  auto check = [](const fl::Field& got, const fl::Field& want) {
+    double worst = 0.0, scale = 0.0;
+    for (std::size_t q = 0; q < want.span().size(); ++q) {
+      worst = std::max(worst, std::abs(got.span()[q] - want.span()[q]));
+      scale = std::max(scale, std::abs(want.span()[q]));
+    }
+    CHECK(scale > 0.0);
+    CHECK(worst <= 1e-7 * scale);  // float rounding, no more
+  };
+  check(fresh.u(), developed.u()), check(fresh.v(), developed.v()), check(fresh.w(), developed.w());
+  CHECK(fresh.time() == 0.0);  // a starting field, not a restart
+  CHECK(std::abs(fresh.bulk_velocity() - developed.bulk_velocity()) < 1e-6 * developed.bulk_velocity());
+  fresh.step(0.5 * fresh.stable_dt(0.5));  // it runs on from the seed
+  CHECK(std::isfinite(fresh.bulk_velocity()));
+
+  Flow other = make(14);  // another wall-normal grid: refused, the flow untouched
+  const double u0 = other.u().span()[100];
+  CHECK_FALSE(lesdem::io::flow_seed_matches(f, other));
+  CHECK_THROWS_AS(lesdem::io::read_flow_seed(f, other), lesdem::Error);
+  CHECK(other.u().span()[100] == u0);
+  const fs::path not_seed = scratch("not_seed.bin");  // a checkpoint of something else
+  CheckpointWriter w;
+  w.put("time", 1.0);
+  w.write(not_seed);
+  CHECK_THROWS_AS(lesdem::io::flow_seed_matches(not_seed, other), lesdem::Error);
 }

@@ -42,6 +42,7 @@ enum class CheckpointType : std::uint8_t {
   int32 = 4,
   uint8 = 5,
   string = 6,
+  float32 = 7,  ///< compact fields (a flow seed), never a restart state
   scalar_float64 = 0x80 | 1,
   scalar_int64 = 0x80 | 2,
   scalar_uint64 = 0x80 | 3,
@@ -56,6 +57,7 @@ inline std::string_view checkpoint_type_name(CheckpointType t) {
     case CheckpointType::int32: return "int32[]";
     case CheckpointType::uint8: return "uint8[]";
     case CheckpointType::string: return "string";
+    case CheckpointType::float32: return "float[]";
     case CheckpointType::scalar_float64: return "double scalar";
     case CheckpointType::scalar_int64: return "int64 scalar";
     case CheckpointType::scalar_uint64: return "uint64 scalar";
@@ -90,11 +92,12 @@ inline std::uint64_t fnv1a64(const unsigned char* p, std::size_t n,
 template <class T>
 constexpr CheckpointType checkpoint_array_type() {
   if constexpr (std::is_same_v<T, double>) return CheckpointType::float64;
+  else if constexpr (std::is_same_v<T, float>) return CheckpointType::float32;
   else if constexpr (std::is_same_v<T, std::int64_t>) return CheckpointType::int64;
   else if constexpr (std::is_same_v<T, std::uint64_t>) return CheckpointType::uint64;
   else if constexpr (std::is_same_v<T, std::int32_t>) return CheckpointType::int32;
   else if constexpr (std::is_same_v<T, std::uint8_t>) return CheckpointType::uint8;
-  else static_assert(sizeof(T) == 0, "checkpoint arrays hold double, int64, uint64, int32 or uint8");
+  else static_assert(sizeof(T) == 0, "checkpoint arrays hold double, float, int64, uint64, int32 or uint8");
 }
 
 template <class T>
@@ -337,7 +340,8 @@ class CheckpointReader {
       case CheckpointType::scalar_float64:
       case CheckpointType::scalar_int64:
       case CheckpointType::scalar_uint64: return 8;
-      case CheckpointType::int32: return 4;
+      case CheckpointType::int32:
+      case CheckpointType::float32: return 4;
       case CheckpointType::uint8:
       case CheckpointType::string: return 1;
     }

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// A flow seed: the velocity of a developed channel flow in single precision with the grid
+// it was computed on, to start a spin-up from instead of from rest. A channel at rest takes
+// several seconds of flow (minutes of wall time) to become turbulent; a seed on the same grid
+// needs only a short run for the flow to forget the rounding and rebuild its pressure. It is
+// a starting field, never a restart: the clock, the pressure and the statistics start afresh.
+// Stored in the checkpoint container (named records, checksum, atomic write).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lesdem/core/error.hpp"
+#include "lesdem/io/checkpoint.hpp"
+
+namespace lesdem::io {
+
+namespace detail {
+inline constexpr const char* flow_seed_kind = "lesdem flow seed (single-precision u, v, w)";
+
+inline std::vector<float> to_float(std::span<const double> v) { return std::vector<float>(v.begin(), v.end()); }
+}  // namespace detail
+
+/// Writes the velocity of `flow` (a fluid::ChannelFlow) and its grid to `path`, atomically.
+template <class Flow>
+void write_flow_seed(const std::filesystem::path& path, const Flow& flow) {
+  const auto& g = flow.grid();
+  CheckpointWriter w;
+  w.put("seed/kind", std::string(detail::flow_seed_kind));
+  w.put("seed/nx", std::int64_t{g.nx()});
+  w.put("seed/ny", std::int64_t{g.ny()});
+  w.put("seed/nz", std::int64_t{g.nz()});
+  w.put("seed/lx", g.lx());
+  w.put("seed/lz", g.lz());
+  w.put("seed/yf", g.y_faces());
+  w.put("seed/bulk_velocity", flow.bulk_velocity());
+  w.put("seed/time", flow.time());
+  w.put("seed/u", detail::to_float(flow.u().span()));
+  w.put("seed/v", detail::to_float(flow.v().span()));
+  w.put("seed/w", detail::to_float(flow.w().span()));
+  w.write(path);
+}
+
+/// True when the seed at `path` was written on the grid of `flow` (same cells, lengths and
+/// wall-normal faces); false for another grid. Throws lesdem::Error for a file that is not a
+/// readable flow seed.
+template <class Flow>
+bool flow_seed_matches(const std::filesystem::path& path, const Flow& flow) {
+  const CheckpointReader r(path);
+  r.expect_string("seed/kind", detail::flow_seed_kind);
+  const auto& g = flow.grid();
+  return r.get_int64("seed/nx") == g.nx() && r.get_int64("seed/ny") == g.ny() && r.get_int64("seed/nz") == g.nz() &&
+         r.get_double("seed/lx") == g.lx() && r.get_double("seed/lz") == g.lz() &&
+         r.template get_vector<double>("seed/yf") == g.y_faces();
+}
+
+/// Replaces the velocity of `flow` by the seed at `path` (pressure, clock and statistics are
+/// left as they are). Throws lesdem::Error, the flow untouched, for an unreadable file or a
+/// seed of another grid.
+template <class Flow>
+void read_flow_seed(const std::filesystem::path& path, Flow& flow) {
+  if (!flow_seed_matches(path, flow))
+    throw Error("flow seed " + path.string() + " grid", "another grid", "the grid of this flow (cells, lengths, y faces)");
+  const CheckpointReader r(path);
+  const auto u = r.template get_vector<float>("seed/u");
+  const auto v = r.template get_vector<float>("seed/v");
+  const auto w = r.template get_vector<float>("seed/w");
+  if (u.size() != flow.u().span().size() || v.size() != flow.v().span().size() || w.size() != flow.w().span().size())
+    throw Error("flow seed " + path.string() + " field sizes", std::to_string(u.size()), "the sizes of this flow's fields");
+  auto copy = [](const std::vector<float>& from, std::span<double> to) {
+    for (std::size_t q = 0; q < to.size(); ++q) to[q] = from[q];
+  };
+  copy(u, flow.u().span()), copy(v, flow.v().span()), copy(w, flow.w().span());
+}
+
+}  // namespace lesdem::io
