@@ -98,6 +98,11 @@ struct Params {
   double fixed_bed_mass = 1e5;    // factor on the grains' mass (and inertia) that freezes the bed
   long long seed = 2020;
   std::string spinup_from;        // reuse this spin-up checkpoint
+  // A developed field of the preset's grid (io/flow_seed.hpp) to spin up from instead of
+  // from rest, then t_after_seed s of flow; "none" = from rest. The reduced preset ships one.
+  std::string spinup_seed;
+  double t_after_seed = 0.5;
+  std::string write_seed;         // write the spun-up field as a seed here (regenerates data/flow_seeds)
   double full_spinup = 0, full_pour = 0, full_tc = 0;  // the preset's own values (for the extrapolation)
 };
 
@@ -138,6 +143,10 @@ Params make_preset(const ld::io::CommandLine& cl) {
     // -> 0.017 m/s): a 3 s spin-up imposed a transitional field at theta ~ 0.028. 7 s ends
     // after the overshoot, u* ~ 0.0172 m/s (theta 0.040); ~28 wall s per simulated s.
     p.t_spinup = 7.0, p.t_pour = 0.25, p.t_end = 3.5;
+    // The developed field of this grid (written by `--set write_seed=...` after a 7 s
+    // spin-up from rest; command in data/flow_seeds/README.md): 0.5 s of flow after it
+    // instead of 7 s from rest.
+    p.spinup_seed = std::string(LESDEM_FLOW_SEED_DIR) + "/reduced.seed";
     p.frame_dt = 0.05, p.flux_interval = 0.13;
     p.vtk_dt = 0.5, p.vtk_fluid_dt = 2.5;
     p.expected_tc = 1.5;
@@ -174,6 +183,10 @@ Params make_preset(const ld::io::CommandLine& cl) {
   p.seed = cl.get_int("seed", p.seed);
   p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0) != 0;
   p.spinup_from = cl.get_string("spinup_from", p.spinup_from);
+  p.spinup_seed = cl.get_string("spinup_seed", p.spinup_seed);
+  if (p.spinup_seed == "none") p.spinup_seed.clear();
+  p.write_seed = cl.get_string("write_seed", p.write_seed);
+  D("t_after_seed", p.t_after_seed);
   p.equations = cl.get_string("equations", p.equations);
   if (p.equations != "incompressible" && p.equations != "volume-averaged")
     throw ld::Error("--set equations", p.equations, "incompressible, volume-averaged");
@@ -189,6 +202,7 @@ Params make_preset(const ld::io::CommandLine& cl) {
   ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
   ld::require_in_range("d_spread", p.d_spread, 0.0, 0.5, {true, false});
   ld::require_non_negative("t_spinup", p.t_spinup), ld::require_non_negative("t_pour", p.t_pour);
+  ld::require_positive("t_after_seed", p.t_after_seed);
   ld::require_non_negative("t_hold", p.t_hold);
   if (std::isnan(p.pour_wall_friction)) throw ld::Error("pour_wall_friction", "nan", "< 0 (= wall_friction) or >= 0");
   ld::require_positive("t_end", p.t_end), ld::require_positive("frame_dt", p.frame_dt);
@@ -283,7 +297,7 @@ ld::io::JsonObject parameters_json(const Params& p) {
   j.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction);
   j.set("pour_wall_friction", p.pour_wall_friction).set("rolling", p.rolling).set("wall_rolling", p.wall_rolling).set("dem_dt", p.dem_dt);
   j.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
-  j.set("t_spinup", p.t_spinup).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
+  j.set("t_spinup", p.t_spinup).set("spinup_seed", p.spinup_seed).set("t_after_seed", p.t_after_seed).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
   j.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
   j.set("bed_bin", p.bed_bin).set("threshold", p.threshold).set("cfl", p.cfl).set("seed", p.seed);
   return j;
@@ -320,8 +334,15 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
                        ex::SpinupOptions{.file = spin.file, .file_given = !p.spinup_from.empty(), .t_end = p.t_spinup,
                                          .u_bulk = p.u_bulk, .u_tau_guess = p.u_tau_guess, .seed = static_cast<std::uint64_t>(p.seed),
                                          .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt, .checkpoint_minutes = p.checkpoint_minutes,
+                                         .seed_file = p.spinup_seed, .t_after_seed = p.t_after_seed,
                                          .label = p.preset, .progress = popt},
                        std::cerr, quiet);
+  if (!resuming && !p.write_seed.empty()) {
+    auto flow = make_fluid(p, p.u_bulk);
+    ld::io::load_checkpoint(spin.file, flow);
+    ld::io::write_flow_seed(p.write_seed, flow);
+    if (!quiet) std::cerr << "lesdem-barchan: wrote the flow seed " << p.write_seed << " (t = " << flow.time() << " s)\n";
+  }
 
   // The coupled scene, its fluid at rest (flow rate held at 0) for the pour; a resumed run
   // restores the whole scene and the run's record from its state.bin.
@@ -504,7 +525,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   o.tau_final = sim.fluid().wall_shear_stress(), o.u_tau_final = std::sqrt(std::abs(o.tau_final));
   o.u_bulk_final = sim.fluid().bulk_velocity();
   o.sec_per_sim_sec = sec_per_sim_sec, o.median_step = ex::median(step_wall), o.session_wall = ld::wall_seconds() - wall_start;
-  o.dem_rebuilds = grains.rebuild_count(), o.advice = advice;
+  o.dem_rebuilds = grains.rebuild_count(), o.dem_rebuild_seconds = grains.rebuild_seconds(), o.advice = advice;
   for (const auto& ph : sim.timers().phases()) o.timers.emplace_back(ph.name, ph.seconds);
   for (const auto& ph : sim.fluid().timers().phases()) o.timers.emplace_back("fluid_" + ph.name, ph.seconds);
   const auto summary = bx::write_summary_and_report(p, parameters_json(p), rec, spin, o, out);
@@ -522,7 +543,7 @@ int main(int argc, char** argv) {
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
       "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
-      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from recirculate equations forces\n",
+      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();

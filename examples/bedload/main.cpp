@@ -224,7 +224,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   j.set("q_star_cheng", bl::cheng(theta)).set("q_star_wong_parker_soulsby_threshold", bl::wong_parker(theta, theta_c));
   j.set("averaged_seconds", p.t_run - p.t_skip).set("frames_averaged", qs.size());
   j.set("seconds_per_simulated_second", run_wall / p.t_run).set("wall_seconds", ld::wall_seconds() - wall0);
-  j.set("threads", ld::max_threads()).set("dem_rebuilds", grains.rebuild_count());
+  j.set("threads", ld::max_threads()).set("dem_rebuilds", grains.rebuild_count()).set("dem_rebuild_seconds", grains.rebuild_seconds());
   ld::examples::write_summary(out, j);
   ld::examples::run_python_plot("lesdem-bedload", LESDEM_BEDLOAD_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet)
