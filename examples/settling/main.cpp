@@ -123,6 +123,11 @@ static ld::io::JsonObject run_suspension(const Params& P, const fs::path& out) {
   const double lx = 0.008, ly = 0.008, lz = 0.008, vp = M_PI * P.d * P.d * P.d / 6;
   // Grains kept 1 mm from the walls: the measured region is a suspension, the walls only close the box.
   const double margin = 1e-3;
+  // grains = N overrides the solid fraction, up to the count of the largest solid fraction accepted (0.4)
+  const int n_max = static_cast<int>(0.4 * lx * (ly - 2 * margin) * lz / vp);
+  if (P.grains > n_max)
+    throw ld::Error("grains", std::to_string(P.grains),
+                    "[0, " + std::to_string(n_max) + "] (0: from solid_fraction; at most a solid fraction of 0.4)");
   const int n = P.grains > 0 ? P.grains : static_cast<int>(P.solid_fraction * lx * (ly - 2 * margin) * lz / vp);
   Scene sim([&] { return Fluid(Grid(lx, ly, lz, 8, 8, 8), {P.rho_f, P.nu}, {}, {.bulk_velocity = 0.0}); },
             make_grains(ld::Vec3(lx, ly, lz), ld::Vec3(-P.g, 0, 0), true), {},
@@ -249,18 +254,16 @@ int main(int argc, char** argv) {
         else if (preset == "smoke") runs = {"single", "suspension", "bed"}, P.t_end = 0.004, P.dt_fluid = 1e-3, P.grains = 50;
         else throw ld::Error("--preset", preset, "single, suspension, bed, smoke");
         P.closure = cl.get_string("closure", P.closure);
-        P.t_end = cl.get("t_end", P.t_end);
-        P.dt_fluid = cl.get("dt_fluid", P.dt_fluid);
-        P.dt_dem = cl.get("dt_dem", P.dt_dem);
-        P.solid_fraction = cl.get("solid_fraction", P.solid_fraction);
-        P.d = cl.get("diameter", P.d);
-        P.grains = static_cast<int>(cl.get_int("grains", P.grains));
+        P.t_end = cl.get_positive("t_end", P.t_end);
+        P.dt_fluid = cl.get_positive("dt_fluid", P.dt_fluid);
+        P.dt_dem = cl.get_positive("dt_dem", P.dt_dem);
+        P.solid_fraction = cl.get("solid_fraction", P.solid_fraction, 0.0, 0.4, {false, true});
+        P.d = cl.get("diameter", P.d, 0.0, 2e-3, {false, true});  // at most a quarter of the 8 mm boxes
+        P.grains = cl.get_int("grains", P.grains, 0, 1000000);  // 0: from solid_fraction (suspension)
         P.equations = cl.get_string("equations", P.equations);
         if (P.equations != "incompressible" && P.equations != "volume-averaged")
           throw ld::Error("--set equations", P.equations, "incompressible, volume-averaged");
         cl.check_all_used();
-        ld::require_positive("t_end", P.t_end);
-        ld::require_in_range("solid_fraction", P.solid_fraction, 0.0, 0.4, {false, true});
         const fs::path out = cl.out();
         fs::create_directories(out);
         const double t0 = ld::wall_seconds();

@@ -47,16 +47,18 @@ inline Params read_params(const ld::io::CommandLine& cl) {
   } else if (cl.preset() != "default") {
     throw ld::Error("--preset", cl.preset(), "default or smoke");
   }
-  p.grains = cl.get_int("grains", p.grains);
-  p.diameter = cl.get("diameter", p.diameter);
-  p.rho_p = cl.get("rho_p", p.rho_p);
-  p.rolling = cl.get("rolling", p.rolling);
-  p.t_settle = cl.get("t_settle", p.t_settle);
-  p.t_flow = cl.get("t_flow", p.t_flow);
-  p.bulk_velocity = cl.get("bulk_velocity", p.bulk_velocity);
-  p.dt_dem = cl.get("dt_dem", p.dt_dem);
-  p.dt_out = cl.get("dt_out", p.dt_out);
-  p.nx = cl.get_int("nx", p.nx), p.ny = cl.get_int("ny", p.ny), p.nz = cl.get_int("nz", p.nz);
+  // Each key is read with its accepted range: a bad value is an error naming the key, the
+  // value and the range (exit status 2), never a silent fallback, a hang or a NaN run.
+  p.grains = cl.get_int("grains", p.grains, 1, 100000);             // and a pile that fits: build_pile
+  p.diameter = cl.get("diameter", p.diameter, 0.0, 0.25 * ly, {false, true});  // m
+  p.rho_p = cl.get_positive("rho_p", p.rho_p);
+  p.rolling = cl.get_non_negative("rolling", p.rolling);
+  p.t_settle = cl.get_non_negative("t_settle", p.t_settle);
+  p.t_flow = cl.get_non_negative("t_flow", p.t_flow);
+  p.bulk_velocity = cl.get_finite("bulk_velocity", p.bulk_velocity);
+  p.dt_dem = cl.get_positive("dt_dem", p.dt_dem);
+  p.dt_out = cl.get_positive("dt_out", p.dt_out);
+  p.nx = cl.get_int("nx", p.nx, 1, 1024), p.ny = cl.get_int("ny", p.ny, 1, 1024), p.nz = cl.get_int("nz", p.nz, 1, 1024);
   cl.check_all_used();  // a misspelt --set key is an error, not silently ignored
   return p;
 }
@@ -87,12 +89,19 @@ Fluid make_fluid(const Params& p) {
 
 /// Builds the pile: grains stacked on a loose cubic lattice (gaps of 2% of a diameter,
 /// centres jittered by up to 5%) inside a 30-degree cone on the floor at x = lx/4, lowest
-/// layers first. Released at rest, the stack collapses and settles into a heap.
+/// layers first. Released at rest, the stack collapses and settles into a heap. Throws
+/// lesdem::Error when the cone for p.grains would be wider than the box's span lz (it would
+/// overlap its own periodic image).
 template <class Grains>
 void build_pile(Grains& grains, const Params& p) {
   const double d = p.diameter, s = 1.02 * d, r = 0.5 * d, slope = std::tan(30.0 * std::numbers::pi / 180.0);
+  const double max_height = 0.5 * lz * slope;  // the cone's base radius height / slope at most lz / 2
   std::vector<Vec3> sites;
   for (double height = 2 * d; sites.size() < static_cast<std::size_t>(p.grains); height += d) {
+    if (height > max_height)
+      throw ld::Error("grains", std::to_string(p.grains),
+                      "[1, " + std::to_string(sites.size()) + "] for diameter = " + ld::detail::to_text(d) +
+                          " m (a larger pile is wider than the box's span lz)");
     sites.clear();
     const int n = static_cast<int>(height / slope / s) + 1;
     for (int j = 0; r + j * s < height; ++j)

@@ -70,3 +70,34 @@ TEST_CASE("command line parses the common options and rejects unknown keys", "[c
   const char* bad2[] = {"prog", "--frobnicate"};
   CHECK_THROWS_AS(lesdem::io::CommandLine(2, bad2, "a", "b"), lesdem::Error);
 }
+
+TEST_CASE("command line integers are parsed whole and range-checked before narrowing", "[core][io]") {
+  const char* argv[] = {"prog", "--set", "grains=-5", "--set", "big=99999999999", "--set", "n=+12", "--set", "frac=3.5",
+                        "--set", "trail=12x", "--set", "d=nan", "--set", "dt=0", "--set", "t=inf", "--set", "v=-2.5"};
+  lesdem::io::CommandLine cl(19, argv, "default", "out");
+  // the full value is parsed: 99999999999 does not fit an int and is refused, not narrowed
+  CHECK_THROWS_WITH(cl.get_int("big", 1), Catch::Contains("invalid big = 99999999999") &&
+                                              Catch::Contains("[-2147483648, 2147483647]"));
+  CHECK(cl.get_int("big", 1LL) == 99999999999LL);
+  CHECK_THROWS_WITH(cl.get_int("big", 1LL, 0, 1000000), Catch::Contains("[0, 1000000]"));
+  // a count: the range given by the caller
+  CHECK_THROWS_WITH(cl.get_int("grains", 0, 0, 1000), Catch::Contains("invalid grains = -5 (accepted: an integer in [0, 1000])"));
+  CHECK(cl.get_int("grains", 0) == -5);
+  CHECK_THROWS_AS(cl.get_int("grains", std::size_t{1}), lesdem::Error);  // no wrap-around to 2^64 - 5
+  CHECK(cl.get_int("n", 0) == 12);
+  CHECK_THROWS_AS(cl.get_int("frac", 0), lesdem::Error);
+  CHECK_THROWS_AS(cl.get_int("trail", 0), lesdem::Error);
+  CHECK_THROWS_WITH(cl.get_int("absent", 7, 1, 5), Catch::Contains("7 (default)"));  // the fallback is checked too
+  CHECK(cl.get_int("absent", 3, 1, 5) == 3);
+  // numbers: NaN is never a parameter; the ranged getters name the key, the value and the range
+  CHECK_THROWS_WITH(cl.get("d", 1.0), Catch::Contains("invalid d = nan (accepted: a number)"));
+  CHECK_THROWS_WITH(cl.get_positive("dt", 1.0), Catch::Contains("invalid dt = 0 (accepted: > 0, finite)"));
+  CHECK(cl.get_non_negative("dt", 1.0) == 0.0);
+  CHECK(cl.get("t", 1.0) == HUGE_VAL);
+  CHECK_THROWS_WITH(cl.get_non_negative("t", 1.0), Catch::Contains("invalid t = inf"));
+  CHECK_THROWS_WITH(cl.get_finite("t", 1.0), Catch::Contains("a finite number"));
+  CHECK(cl.get_finite("v", 1.0) == -2.5);
+  CHECK_THROWS_WITH(cl.get("frac", 0.5, 0.0, 1.0, {false, true}), Catch::Contains("invalid frac = 3.5 (accepted: (0, 1])"));
+  CHECK(cl.get("frac", 0.5, 0.0, 4.0) == 3.5);
+  CHECK_NOTHROW(cl.check_all_used());
+}

@@ -7,6 +7,24 @@ if(TARGET lesdem-settling)
   set_tests_properties(example.settling.smoke PROPERTIES LABELS "coupling;examples")
   add_test(NAME example.settling.bad_input COMMAND lesdem-settling --preset nosuch --quiet)
   set_tests_properties(example.settling.bad_input PROPERTIES WILL_FAIL TRUE LABELS "coupling;examples")
+  # Refused by name with the accepted range (exit 2), not run on a fallback or narrowed:
+  # KEY=VALUE|PRESET|the message expected.
+  foreach(_case IN ITEMS "grains=-5|single|invalid grains = -5 \\(accepted: an integer in \\[0, 1000000\\]\\)"
+                         "grains=99999999999|single|invalid grains = 99999999999 \\(accepted: an integer in"
+                         "grains=100000|suspension|invalid grains = 100000 \\(accepted: \\[0, [0-9]+\\]"
+                         "diameter=nan|single|invalid diameter = nan"
+                         "dt_dem=0|single|invalid dt_dem = 0 \\(accepted: > 0, finite\\)")
+    string(REPLACE "|" ";" _parts "${_case}")
+    list(GET _parts 0 _kv)
+    list(GET _parts 1 _preset)
+    list(GET _parts 2 _regex)
+    string(REGEX REPLACE "=.*" "" _key "${_kv}")
+    string(REGEX REPLACE "^[^=]*=" "" _val "${_kv}")
+    set(_name example.settling.refuses.${_key}_${_val})
+    add_test(NAME ${_name} COMMAND lesdem-settling --preset ${_preset} --set ${_kv} --quiet
+                                   --out ${CMAKE_CURRENT_BINARY_DIR}/settling_refused)
+    set_tests_properties(${_name} PROPERTIES PASS_REGULAR_EXPRESSION "${_regex}" TIMEOUT 30 LABELS "coupling;examples")
+  endforeach()
 endif()
 
 # The README's composition example is compiled (and run) as written: it cannot rot.

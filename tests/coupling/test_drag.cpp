@@ -84,6 +84,11 @@ TEST_CASE("terminal velocity balances buoyant weight and drag", "[coupling][drag
   CHECK(vs == Approx(1500.0 * 9.81 * 1e-10 / 18e-3).epsilon(1e-12));
   CHECK_THROWS_AS(drag::terminal_velocity(drag::Stokes{}, 1e-5, 900.0, 1000.0, 1e-6, 9.81), lesdem::Error);
   CHECK_THROWS_AS(drag::terminal_velocity(drag::Stokes{}, -1.0, 2500.0, 1000.0, 1e-6, 9.81), lesdem::Error);
+  // the void fraction is in (0, 1]: eps = 0 (no fluid around the grain), negative, > 1 or NaN are refused by name
+  for (double eps : {0.0, -0.2, 1.5, std::nan("")})
+    CHECK_THROWS_WITH(drag::terminal_velocity(drag::Gidaspow{}, d, 2500.0, 1000.0, 1e-6, 9.81, eps),
+                      Catch::Contains("terminal_velocity eps") && Catch::Contains("(0, 1]"));
+  CHECK(drag::terminal_velocity(drag::Gidaspow{}, d, 2500.0, 1000.0, 1e-6, 9.81, 0.6) > 0.0);
 }
 
 #include "lesdem/coupling/force/saffman_mei_lift.hpp"

@@ -443,6 +443,28 @@ TEST_CASE("Bad input gives a clear lesdem::Error", "[dem][errors]") {
   dem::contact::LinearSpringDashpot ls;
   ls.normal_stiffness = 0;
   CHECK_THROWS_AS(ls.validated(), lesdem::Error);
+  // a RestitutionModel outside the enum is refused by every law that reads it
+  bad = law;
+  bad.restitution_model = static_cast<dem::RestitutionModel>(7);
+  CHECK_THROWS_WITH(bad.validated(), Catch::Contains("dem.contact.restitution_model = 7") && Catch::Contains("liggghts"));
+  CHECK_THROWS_AS(dem::System<dem::contact::HertzMindlin>(bad), lesdem::Error);
+  dem::contact::HertzFrictionless hf;
+  hf.restitution_model = static_cast<dem::RestitutionModel>(-1);
+  CHECK_THROWS_WITH(hf.validated(), Catch::Contains("restitution_model = -1"));
+  dem::contact::LinearSpringDashpot ls2;
+  ls2.restitution_model = static_cast<dem::RestitutionModel>(2);
+  CHECK_THROWS_WITH(ls2.validated(), Catch::Contains("restitution_model = 2"));
+  // a wall whose point or velocity is NaN or infinite is refused (only the normal was checked)
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  for (const Vec3& p : {Vec3(0, nan, 0), Vec3(inf, 0, 0), Vec3(0, 0, -inf)}) {
+    CHECK_THROWS_WITH((dem::PlaneWall{p, Vec3::UnitY(), Vec3::Zero()}.validated()), Catch::Contains("dem.wall.point"));
+    dem::SystemConfig wc;
+    wc.walls = {dem::PlaneWall{p, Vec3::UnitY(), Vec3::Zero()}};
+    CHECK_THROWS_WITH(dem::System<dem::contact::HertzMindlin>(law, wc), Catch::Contains("dem.wall.point"));
+  }
+  CHECK_THROWS_WITH((dem::PlaneWall{Vec3::Zero(), Vec3::UnitY(), Vec3(nan, 0, 0)}.validated()),
+                    Catch::Contains("dem.wall.velocity") && Catch::Contains("finite"));
+  CHECK_NOTHROW(dem::PlaneWall::floor(0.0).validated());
   // Unsafe dt: the paper's dt = 5e-6 s is 0.16 Rayleigh times and passes; a Rayleigh time does not.
   s.add_grain(Vec3::Zero(), kRadius, kDensity);
   const double tr = dem::rayleigh_time(kRadius, kDensity, 5e6, 0.45);

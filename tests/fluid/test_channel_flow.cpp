@@ -185,6 +185,14 @@ TEST_CASE("bad fluid input gives a clear lesdem::Error", "[fluid][errors]") {
   CHECK_THROWS_WITH(flow.stable_dt(0.0), Catch::Contains("cfl"));
   CHECK_THROWS_WITH(flow.step(-1e-3), Catch::Contains("dt"));
   CHECK(flow.stable_dt(1.0) == Approx(2.0 * flow.stable_dt(0.5)).epsilon(1e-12));
+  // a NaN or infinite start velocity is refused before it fills the field
+  const double u_before = flow.bulk_velocity();
+  CHECK_THROWS_WITH(flow.set_laminar(std::nan("")), Catch::Contains("set_laminar ub = nan") && Catch::Contains("finite"));
+  CHECK_THROWS_WITH(flow.set_laminar(HUGE_VAL), Catch::Contains("set_laminar ub = inf"));
+  CHECK_THROWS_WITH(flow.set_turbulent(std::nan(""), 0.01), Catch::Contains("set_turbulent ub"));
+  CHECK(flow.bulk_velocity() == u_before);
+  CHECK(std::isfinite(flow.max_velocity()));
+  CHECK_NOTHROW(flow.set_laminar(-0.3));  // a reversed flow is a flow
 }
 
 TEST_CASE("each wall's shear stress: Poiseuille's on both, the two differ in a perturbed field, their mean is the both-wall value",

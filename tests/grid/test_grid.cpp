@@ -69,6 +69,16 @@ TEST_CASE("bad grid input gives a clear lesdem::Error", "[grid]") {
   CHECK_THROWS_WITH(Geo(1, 1, 1, 4, 9, 4, GeometricStretching{2.0}), Catch::Contains("even"));
   CHECK_THROWS_WITH(Geo(1, 1, 1, 4, 8, 4, GeometricStretching{1.0, 0.6}), Catch::Contains("first_cell"));
   CHECK_THROWS_WITH(Geo(1, 1, 1, 4, 8, 4, GeometricStretching{-3.0}), Catch::Contains("expansion_ratio"));
+  // an absurdly thin wall cell is refused, with the bound relative to the channel height
+  CHECK_THROWS_WITH(Geo(1, 0.05, 1, 4, 150, 4, GeometricStretching{0.0, 1e-300}),
+                    Catch::Contains("GeometricStretching.first_cell = 1e-300") && Catch::Contains("1e-6 ly"));
+  CHECK_THROWS_WITH(Geo(1, 0.05, 1, 4, 150, 4, GeometricStretching{0.0, 4.9e-8}), Catch::Contains("first_cell"));
+  CHECK_NOTHROW(Geo(1, 0.05, 1, 4, 150, 4, GeometricStretching{0.0, 5.1e-8}));  // 1e-6 ly = 5e-8 m
+  // few cells: a per-cell growth of 10 bounds it (4 cells per half: dy1 >= h 9 / 9999)
+  CHECK_THROWS_WITH(Geo(1, 1, 1, 4, 8, 4, GeometricStretching{0.0, 4.4e-4}), Catch::Contains("per-cell growth"));
+  CHECK_NOTHROW(Geo(1, 1, 1, 4, 8, 4, GeometricStretching{0.0, 4.6e-4}));
+  CHECK_THROWS_WITH(Geo(1, 1, 1, 4, 8, 4, GeometricStretching{0.0, std::nan("")}), Catch::Contains("first_cell = nan"));
+  CHECK_THROWS_WITH(Geo(1, 1, 1, 4, 8, 4, GeometricStretching{0.0, -1e-3}), Catch::Contains("first_cell"));
   CHECK_THROWS_WITH(ChannelGrid<TanhStretching>(1, 1, 1, 4, 8, 4, TanhStretching{-1.0}), Catch::Contains("beta"));
   // a user law that inverts cells is refused
   struct Inverting {

@@ -62,6 +62,11 @@ inline void require_positive(std::string_view parameter, double value) {
     throw Error(parameter, detail::to_text(value), "> 0, finite");
 }
 
+/// Throws unless value is finite (not NaN, not infinite); any sign.
+inline void require_finite(std::string_view parameter, double value) {
+  if (!std::isfinite(value)) throw Error(parameter, detail::to_text(value), "a finite number");
+}
+
 /// Throws unless value >= 0 (and finite).
 inline void require_non_negative(std::string_view parameter, double value) {
   if (!(value >= 0.0) || !std::isfinite(value))

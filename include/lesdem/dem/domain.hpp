@@ -42,8 +42,16 @@ struct PlaneWall {
   /// Wall y = const facing -y (a lid).
   static PlaneWall lid(double y) { return {Vec3(0, y, 0), -Vec3::UnitY(), Vec3::Zero()}; }
   /// A copy with a unit normal and the velocity projected into the plane; throws
-  /// lesdem::Error for a zero or non-finite normal.
+  /// lesdem::Error for a zero or non-finite normal, or a point or velocity with a NaN or
+  /// infinite component.
   PlaneWall validated() const {
+    auto finite = [](const char* name, const Vec3& v) {
+      if (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(v.z()))
+        throw Error(name, "(" + lesdem::detail::to_text(v.x()) + ", " + lesdem::detail::to_text(v.y()) + ", " +
+                              lesdem::detail::to_text(v.z()) + ")", "a vector of finite components");
+    };
+    finite("dem.wall.point", point);
+    finite("dem.wall.velocity", velocity);
     const double l = normal.norm();
     if (!(l > 0.0) || !std::isfinite(l)) throw Error("dem.wall.normal", lesdem::detail::to_text(l) + " (norm)", "a non-zero finite vector");
     PlaneWall w = *this;

@@ -367,8 +367,10 @@ class ChannelFlow {
     refresh();
   }
 
-  /// Laminar Poiseuille profile with bulk velocity ub (m/s): u = 1.5 ub (1 - (y/delta - 1)^2).
+  /// Laminar Poiseuille profile with bulk velocity ub (m/s, finite; either sign):
+  /// u = 1.5 ub (1 - (y/delta - 1)^2). Throws lesdem::Error for a NaN or infinite ub.
   void set_laminar(double ub) {
+    require_finite("set_laminar ub", ub);
     set_profile([&](double y) {
       const double e = y / (0.5 * m_.ly) - 1.0;
       return 1.5 * ub * (1.0 - e * e);
@@ -382,6 +384,7 @@ class ChannelFlow {
   /// lambda_z+ ~ 150 and at the box scale, meandering in x, streaks in u, and weak
   /// deterministic noise; projected afterwards.
   void set_turbulent(double ub, double u_tau, double amplitude = 0.1, std::uint64_t seed = 12345) {
+    require_finite("set_turbulent ub", ub);
     require_positive("set_turbulent u_tau", u_tau);
     require_non_negative("set_turbulent amplitude", amplitude);
     const double nu = props_.viscosity, h = 0.5 * m_.ly;

@@ -4,11 +4,16 @@
 // Parameters given with --set are looked up by the preset code with typed getters; a key
 // nobody asked for is an error (a typo must not silently run the default).
 #pragma once
+#include <charconv>
+#include <cmath>
+#include <concepts>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -67,24 +72,68 @@ class CommandLine {
   /// True with --help or -h.
   bool help() const { return help_; }
 
-  /// Typed lookup of a --set value, or fallback when absent. Throws on unparsable text.
+  /// Typed lookup of a --set value, or fallback when absent. Throws on text that is not one
+  /// whole number and on "nan" (no parameter takes NaN); "inf" is read, for the ranged
+  /// getters below to refuse where it makes no sense.
   double get(const std::string& key, double fallback) const {
     used_.insert(key);
     auto it = sets_.find(key);
     if (it == sets_.end()) return fallback;
     char* end = nullptr;
     const double v = std::strtod(it->second.c_str(), &end);
-    if (end == it->second.c_str() || *end != '\0') throw Error(key, it->second, "a number");
+    if (end == it->second.c_str() || *end != '\0' || std::isnan(v)) throw Error(key, it->second, "a number");
     return v;
   }
-  /// Integer lookup of a --set value, or fallback when absent. Throws on non-integer text.
-  long long get_int(const std::string& key, long long fallback) const {
+  /// get, refused unless the value (given or fallback) lies in lo..hi (closed ends unless
+  /// `b` says otherwise); the error names the key, the text and the interval.
+  double get(const std::string& key, double fallback, double lo, double hi, Bounds b = {}) const {
+    const double v = get(key, fallback);
+    require_in_range(key, v, lo, hi, b);
+    return v;
+  }
+  /// get, refused unless the value is > 0 and finite (a length, a density, a time step).
+  double get_positive(const std::string& key, double fallback) const {
+    const double v = get(key, fallback);
+    require_positive(key, v);
+    return v;
+  }
+  /// get, refused unless the value is >= 0 and finite (a duration, a coefficient).
+  double get_non_negative(const std::string& key, double fallback) const {
+    const double v = get(key, fallback);
+    require_non_negative(key, v);
+    return v;
+  }
+  /// get, refused unless the value is finite (a velocity of either sign).
+  double get_finite(const std::string& key, double fallback) const {
+    const double v = get(key, fallback);
+    require_finite(key, v);
+    return v;
+  }
+  /// Integer lookup of a --set value, or fallback when absent, of the fallback's type. The
+  /// text is parsed as the whole integer (std::from_chars: no trailing text, no silent
+  /// saturation or wrap-around) and refused unless the value lies in [lo, hi], by default
+  /// the range of Int, before anything is narrowed: grains=99999999999 for an int is an
+  /// error, not 1215752191 grains.
+  template <std::integral Int>
+    requires(!std::same_as<Int, bool>)
+  Int get_int(const std::string& key, Int fallback, std::type_identity_t<Int> lo = std::numeric_limits<Int>::min(),
+              std::type_identity_t<Int> hi = std::numeric_limits<Int>::max()) const {
     used_.insert(key);
     auto it = sets_.find(key);
-    if (it == sets_.end()) return fallback;
-    char* end = nullptr;
-    const long long v = std::strtoll(it->second.c_str(), &end, 10);
-    if (end == it->second.c_str() || *end != '\0') throw Error(key, it->second, "an integer");
+    auto refuse = [&](const std::string& text) {
+      return Error(key, text, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    };
+    if (it == sets_.end()) {
+      if (fallback < lo || fallback > hi) throw refuse(std::to_string(fallback) + " (default)");
+      return fallback;
+    }
+    const std::string& t = it->second;
+    const char* first = t.data();
+    const char* const last = t.data() + t.size();
+    if (first != last && *first == '+' && first + 1 != last && first[1] != '-') ++first;  // "+5" as strtoll read it
+    Int v{};
+    const auto [ptr, ec] = std::from_chars(first, last, v);
+    if (ec != std::errc{} || ptr != last || v < lo || v > hi) throw refuse(t);
     return v;
   }
   /// Text of a --set value, or fallback when absent.

@@ -21,6 +21,7 @@ double terminal_velocity(const Closure& closure, double d, double rho_p, double 
   require_positive("fluid density", rho_f);
   require_positive("viscosity", nu);
   require_positive("gravity", g);
+  require_in_range("terminal_velocity eps", eps, 0.0, 1.0, {false, true});
   if (!(rho_p > rho_f)) throw Error("grain density", lesdem::detail::to_text(rho_p), "> fluid density (a settling grain)");
   const double weight = (rho_p - rho_f) * detail::sphere_volume(d) * g;
   auto excess = [&](double w) {

@@ -33,6 +33,7 @@ struct HertzNormal {
   bool attraction = false;       ///< normal force may go negative
 
   void setup(double e, double nu, double ew, double nuw, double restitution, RestitutionModel model) {
+    lesdem::dem::detail::require_restitution_model(model);
     e_eff[0] = effective_youngs(e, nu, e, nu);
     g_eff[0] = effective_shear(e, nu, e, nu);
     e_eff[1] = effective_youngs(e, nu, ew, nuw);

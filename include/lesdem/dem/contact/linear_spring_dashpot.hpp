@@ -38,6 +38,7 @@ struct LinearSpringDashpot {
     require_in_range("dem.contact.restitution", restitution, 0.0, 1.0, {false, true});
     require_non_negative("dem.contact.friction", friction);
     require_unset_or_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
+    lesdem::dem::detail::require_restitution_model(restitution_model);
     LinearSpringDashpot c = *this;
     c.tangential_damping = -2.0 * lesdem::dem::detail::restitution_beta(restitution);
     if (restitution_model == RestitutionModel::liggghts) {

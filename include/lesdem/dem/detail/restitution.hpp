@@ -7,6 +7,9 @@
 #pragma once
 #include <cmath>
 #include <numbers>
+#include <string>
+
+#include "lesdem/core/error.hpp"
 
 namespace lesdem::dem {
 
@@ -22,6 +25,14 @@ enum class RestitutionModel {
 };
 
 namespace detail {
+
+/// Throws lesdem::Error unless `model` is one of the enumerators (a cast such as
+/// RestitutionModel(7) would otherwise fall through to the `exact` branch silently).
+inline void require_restitution_model(RestitutionModel model) {
+  if (model != RestitutionModel::exact && model != RestitutionModel::liggghts)
+    throw Error("dem.contact.restitution_model", std::to_string(static_cast<int>(model)),
+                "RestitutionModel::exact (0) or RestitutionModel::liggghts (1)");
+}
 
 /// beta = ln e / sqrt(ln^2 e + pi^2) (<= 0).
 inline double restitution_beta(double e) {

@@ -3,7 +3,9 @@
 // cell heights grow by a constant factor r from each wall to the centre. Given either the
 // expansion ratio (last/first cell of a half, blockMesh convention) or the first-cell height.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
@@ -18,8 +20,16 @@ struct GeometricStretching {
   /// Centre-cell height / wall-cell height within one half (blockMesh expansion ratio),
   /// dimensionless, in [1e-3, 1e4]; 1 = uniform. Default 1.
   double expansion_ratio = 1.0;
-  /// Wall-cell height in m; when > 0 it overrides expansion_ratio. Must be < ly / 2.
+  /// Wall-cell height in m; when > 0 it overrides expansion_ratio. Accepted:
+  /// [max(min_first_cell_fraction ly, h 9 / (10^n - 1)), h) with h = ly/2 and n = ny/2:
+  /// at least a millionth of the channel height (a thinner wall cell resolves nothing the
+  /// solver models and leaves the faces, summed from it, to round-off), and thick enough that
+  /// the n cells of a half reach h with a per-cell growth of at most 10 (the range
+  /// growth_for_first_cell searches; a thinner one would leave the last cell to fill the gap).
   double first_cell = 0.0;
+
+  /// The smallest first_cell accepted, as a fraction of the channel height ly.
+  static constexpr double min_first_cell_fraction = 1e-6;
 
   /// Per-cell growth factor r for n cells over height h with wall cell dy1.
   static double growth_for_first_cell(int n, double h, double dy1) {
@@ -40,9 +50,13 @@ struct GeometricStretching {
     const double h = 0.5 * ly;
     double r = 1.0;
     if (first_cell != 0.0) {
-      if (!(first_cell > 0.0) || !(first_cell < h))
+      // growth 10 per cell: dy1 = h (10 - 1) / (10^n - 1)
+      const double lo = std::max(min_first_cell_fraction * ly, h * 9.0 / (std::pow(10.0, n) - 1.0));
+      if (!(first_cell >= lo) || !(first_cell < h))
         throw Error("GeometricStretching.first_cell", lesdem::detail::to_text(first_cell),
-                    "(0, ly/2) = (0, " + lesdem::detail::to_text(h) + ") m");
+                    "[" + lesdem::detail::to_text(lo) + ", " + lesdem::detail::to_text(h) +
+                        ") m: at least 1e-6 ly and a per-cell growth <= 10 over ny/2 = " + std::to_string(n) +
+                        " cells, below ly/2");
       r = growth_for_first_cell(n, h, first_cell);
     } else {
       require_in_range("GeometricStretching.expansion_ratio", expansion_ratio, 1e-3, 1e4);
