@@ -77,3 +77,36 @@ TEST_CASE("advise(scene) reads its flags from the scene's type and its sizes fro
   REQUIRE(b.warnings.size() == 1);
   CHECK(b.warnings[0].find("AddedMass") != std::string::npos);
 }
+
+TEST_CASE("advise(scene) warns when a coupled scene has no PressureGradient: its grains get no buoyancy",
+          "[coupling][advisor]") {
+  using namespace lesdem;
+  const presets::PaperGrid g(0.02, 0.05, 0.02, 8, 150, 8, grid::GeometricStretching{19.0});
+  auto fluid = [&] {
+    return presets::PaperFluid(g, fluid::FluidProperties{1000.0, 1e-6}, fluid::sgs::Wale{}, fluid::forcing::ConstantFlowRate{0.0});
+  };
+  dem::SystemConfig cfg;
+  cfg.domain.hi = Vec3(0.02, 0.05, 0.02);
+  cfg.domain.periodic = {true, false, true};
+  cfg.walls = {dem::PlaneWall::floor(0.0)};
+  using DragOnly = CoupledStepper<presets::PaperFluid, presets::PaperGrains,
+                                  coupling::TwoWay<coupling::voidfraction::Kernel,
+                                                   coupling::Forces<coupling::force::Drag<coupling::drag::Gidaspow>,
+                                                                    coupling::force::AddedMass>>>;
+  DragOnly sim(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
+               StepperConfig{.dem_dt = 5e-6});
+  sim.grains().add_grain(Vec3(0.01, 0.01, 0.01), 2.5e-4, 2500.0);
+  CHECK_FALSE(describe_scene(sim, 0.0168).has_pressure_gradient);
+  const SceneAdvice a = advise(sim, 0.0168);
+  REQUIRE(a.warnings.size() == 1);  // added mass present: the missing buoyancy is the only unsafe choice
+  CHECK(a.warnings[0].find("PressureGradient") != std::string::npos);
+  CHECK(a.warnings[0].find("full weight") != std::string::npos);
+  CHECK(a.warnings[0].find("1.67x") != std::string::npos);  // s / (s - 1) at s = 2.5
+  CHECK(a.str().find("WARNING: the scene has no coupling::force::PressureGradient") != std::string::npos);
+  // a hand-written description is not warned unless it says so
+  SceneDescription sc;
+  sc.has_added_mass = true;
+  CHECK(advise(sc).warnings.empty());
+  sc.has_pressure_gradient = false;
+  CHECK(advise(sc).warnings.size() == 1);
+}

@@ -17,6 +17,7 @@
 #include "lesdem/coupling/drag/schiller_naumann.hpp"
 #include "lesdem/coupling/drag/terminal_velocity.hpp"
 #include "lesdem/coupling/force/added_mass.hpp"
+#include "lesdem/coupling/force/pressure_gradient.hpp"
 #include "lesdem/coupling/force/saffman_mei_lift.hpp"
 #include "lesdem/dem/field.hpp"
 
@@ -37,6 +38,9 @@ struct SceneDescription {
   bool grid_bound_void_fraction = false;  ///< true for Centre / Divided spreading
   bool has_added_mass = false;       ///< set when the scene's forces include AddedMass
   bool has_lift = false;             ///< set when the scene's forces include SaffmanMeiLift
+  /// false when the scene couples grains to the fluid without PressureGradient (describe_scene
+  /// reads it from the type); true by default, so a hand-written description is not warned.
+  bool has_pressure_gradient = true;
 };
 
 /// The groups and the advice.
@@ -105,6 +109,15 @@ inline SceneAdvice advise(const SceneDescription& sc) {
   } else {
     a.notes.push_back("s >= 10: drag and gravity dominate; added mass and pressure gradient are small corrections");
   }
+  if (!sc.has_pressure_gradient) {
+    std::ostringstream w;
+    w.precision(3);
+    w << "the scene has no coupling::force::PressureGradient: its grains feel their full weight in the fluid, "
+         "without buoyancy";
+    if (s > 1.0) w << " (the submerged weight overstated " << s / (s - 1.0) << "x at s = " << s << ")";
+    w << "; add force::PressureGradient to the scene's Forces";
+    a.warnings.push_back(w.str());
+  }
   if (a.shields > 0) {
     if (a.shields < 0.03) a.notes.push_back("theta below ~0.03: little or no bedload expected (below threshold)");
     else a.notes.push_back("theta above threshold (~0.03): bedload transport expected");
@@ -165,6 +178,7 @@ SceneDescription describe_scene(const Sim& sim, double friction_velocity) {
     sc.grid_bound_void_fraction = C::void_fraction_type::grid_bound;
     sc.has_added_mass = C::forces_type::template has<coupling::force::AddedMass>;
     sc.has_lift = C::forces_type::template has<coupling::force::SaffmanMeiLift>;
+    sc.has_pressure_gradient = C::forces_type::template has<coupling::force::PressureGradient>;
   }
   return sc;
 }
