@@ -356,10 +356,12 @@ def main(tmp, out, md_path, reps):
         parts.append("\n" + open(extra).read())
     # The barchan resolution study (scripts/barchan-resolution, ~15 min) is not rerun here:
     # its section is kept as that script last wrote it.
+    # Nor are the coupled barchan runs (hand-measured, alone on the machine): kept as written.
     old = open(md_path).read() if os.path.exists(md_path) else ""
-    begin, end = "<!-- barchan-resolution begin -->", "<!-- barchan-resolution end -->"
-    if begin in old and end in old:
-        parts.append("\n" + old[old.index(begin):old.index(end) + len(end)] + "\n")
+    for name in ("coupled-barchan", "barchan-resolution"):
+        begin, end = f"<!-- {name} begin -->", f"<!-- {name} end -->"
+        if begin in old and end in old:
+            parts.append("\n" + old[old.index(begin):old.index(end) + len(end)] + "\n")
     text = "\n".join(parts)
     tmp_path = md_path + ".tmp"
     with open(tmp_path, "w") as f:
