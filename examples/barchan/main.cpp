@@ -412,7 +412,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double session_wall0 = ld::wall_seconds();
   const long long steps_at_start = rec.steps_coupled;
   auto t_rel = [&](const Scene& s) { return s.time() - rec.t0; };
-  auto coupled_wall = [&] { return rec.wall_coupled + (ld::wall_seconds() - session_wall0); };
+  double session_end = -1.0;  // wall clock at the end of the coupled run
+  auto coupled_wall = [&] { return rec.wall_coupled + ((session_end > 0 ? session_end : ld::wall_seconds()) - session_wall0); };
   auto intervals = [&](Scene& s) {  // every coupling interval: forces, tracked grain, flux planes
     step_wall.push_back(ld::wall_seconds() - wall_mark);
     ++rec.steps_coupled;
@@ -480,6 +481,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       [&](Scene&) { wall_mark = ld::wall_seconds(); });
   const bool stopped_early = !result.completed;
   progress.finish(t_rel(sim), sim.steps());
+  session_end = ld::wall_seconds();
   save_state();
   rec.wall_coupled = coupled_wall();
   ld::io::save_checkpoint(out / "fluid.bin", sim.fluid());  // the final flow alone, for comparisons

@@ -29,7 +29,7 @@ struct NoCoupling {};
 struct StepperConfig {
   double dem_dt = 5e-6;    ///< DEM step, s (> 0); also the step of a pure DEM
   double fluid_dt = 0.0;   ///< fixed fluid step, s; 0 = adaptive from cfl
-  double cfl = 0.5;        ///< CFL number of the adaptive fluid step, accepted (0, 1]
+  double cfl = 0.5;        ///< CFL number of the adaptive fluid step, accepted (0, 1]: scales the advective limit only (fluid stable_dt(cfl)), never the viscous one
   double max_fluid_dt = 1.0;  ///< upper bound of the adaptive step, s
 };
 
