@@ -3,12 +3,16 @@
 // in an area suite are listed at the end with where they live.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "lesdem/coupling/coupling.hpp"
 #include "lesdem/coupling/drag/gidaspow.hpp"
 #include "lesdem/coupling/force/drag.hpp"
 #include "lesdem/coupling/force/pressure_gradient.hpp"
+#include "lesdem/coupling/voidfraction/centre.hpp"
 #include "lesdem/coupling/voidfraction/divided.hpp"
 #include "lesdem/coupling/voidfraction/kernel.hpp"
 #include "lesdem/dem/contact/hertz_mindlin.hpp"
@@ -222,6 +226,233 @@ TEST_CASE("fluid steps at the CFL limit stay bounded; a CFL above 1 is refused",
   }
   CHECK(sim.fluid().max_velocity() < 2.0 * u0);
   CHECK(sim.fluid().bulk_velocity() == Approx(0.2).epsilon(1e-10));
+}
+
+TEST_CASE("a grain exactly on a periodic corner pushes its neighbour across both periodic faces: bounded energy, "
+          "momentum kept, both back in the box", "[stability][dem]") {
+  const double r = 2.5e-4, rho = 2500.0, E = 5e6, nu = 0.45, L = 0.004, y = 0.002;
+  const double delta = 0.1 * 2 * r;                   // overlap, through the corner image only
+  const double c = (2 * r - delta) / std::sqrt(2.0);  // along the x-z diagonal
+  const double stored = 8.0 / 15.0 * (E / (2 * (1 - nu * nu))) * std::sqrt(0.5 * r) * std::pow(delta, 2.5);
+  Grains g(dem::contact::HertzMindlin{.restitution = 0.5}, box(Vec3(L, 0.004, L), false, Vec3::Zero()));
+  g.add_grain(Vec3(L, y, L), r, rho);          // exactly on the corner x = hi, z = hi (the image of the origin)
+  g.add_grain(Vec3(L - c, y, L - c), r, rho);  // touches it only through the corner image
+  double emax = 0;
+  for (int s = 0; s < 600; ++s) {  // the contact ends within ~300 steps; they would meet again after ~1200
+    g.step(2e-6);
+    REQUIRE(std::isfinite(kinetic(g)));
+    emax = std::max(emax, kinetic(g));
+  }
+  CHECK(emax > 0.1 * stored);        // the contact was seen across the corner
+  CHECK(emax <= stored * 1.02);      // and released no more than it stored
+  g.rebuild_neighbors();             // wraps both into [0, L)
+  const auto& q = g.particles();
+  const std::size_t ia = q.get<dem::field::GlobalId>(0) == 0 ? 0 : 1;  // re-sorts may have swapped them
+  const Vec3 va = q.get<dem::field::Velocity>(ia), vb = q.get<dem::field::Velocity>(1 - ia);
+  CHECK((va + vb).norm() <= 1e-12 * va.norm());  // equal masses: momentum conserved
+  CHECK(va.x() == Approx(va.z()).epsilon(1e-9));  // pushed apart along the diagonal
+  CHECK(va.y() == 0.0);
+  CHECK(va.x() > 0.0);                            // the corner grain moves into the box from the origin
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Vec3 x = q.get<dem::field::Position>(i);
+    CHECK((x.x() >= 0.0 && x.x() < L && x.z() >= 0.0 && x.z() < L));
+    CHECK(x.y() == y);
+  }
+  Vec3 d = q.get<dem::field::Position>(1) - q.get<dem::field::Position>(0);
+  d.x() -= L * std::round(d.x() / L), d.z() -= L * std::round(d.z() / L);
+  CHECK(d.norm() > 2 * r);  // separated (shortest image)
+}
+
+TEST_CASE("a grain touching two walls at once (floor and side wall, pushed into the corner) comes to rest in it "
+          "with bounded overlaps; a grain squeezed between floor and lid stays put", "[stability][dem]") {
+  const double r = 2.5e-4, rho = 2500.0;
+  {
+    dem::SystemConfig cfg;
+    cfg.domain.hi = Vec3(0.004, 0.004, 0.004);
+    cfg.domain.periodic = {false, false, true};
+    cfg.gravity = Vec3(-9.81, -9.81, 0.0) / std::sqrt(2.0);  // into the corner
+    cfg.walls = {dem::PlaneWall::floor(0.0), dem::PlaneWall{Vec3::Zero(), Vec3::UnitX(), Vec3::Zero()}};
+    Grains g(dem::contact::HertzMindlin{}, cfg);
+    g.add_grain(Vec3(0.95 * r, 0.95 * r, 0.002), r, rho);  // 5 % of its radius into each wall
+    double worst = 0;
+    for (int s = 0; s < 20000; ++s) {
+      g.step(5e-6);
+      REQUIRE(std::isfinite(kinetic(g)));
+      if (s > 0) worst = std::max(worst, g.max_overlap_ratio());
+    }
+    const Vec3 x = g.particles().get<dem::field::Position>(0);
+    CHECK(worst <= 0.025 + 1e-12);           // never deeper than where it started (5 % of r = 2.5 % of d)
+    CHECK(g.max_speed() < 1e-4);             // at rest
+    CHECK(x.x() == Approx(x.y()).epsilon(1e-6));  // symmetric: the same overlap with both walls
+    CHECK(x.x() > 0.995 * r);                // the static overlap under its weight only
+    CHECK(x.x() < r);                        // still touching both
+    CHECK(x.z() == Approx(0.002).margin(1e-9));
+  }
+  {
+    auto cfg = box(Vec3(0.004, 0.96 * 2 * r, 0.004), true, Vec3::Zero());  // a gap 4 % narrower than the grain
+    Grains g(dem::contact::HertzMindlin{}, cfg);
+    g.add_grain(Vec3(0.002, 0.96 * r, 0.002), r, rho);
+    for (int s = 0; s < 4000; ++s) g.step(5e-6);
+    const Vec3 x = g.particles().get<dem::field::Position>(0);
+    CHECK(g.max_speed() < 1e-9);  // the two walls' forces cancel (to the round-off of the gap's midpoint)
+    CHECK((x - Vec3(0.002, 0.96 * r, 0.002)).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("a fluid cell fully packed (eps at its floor) for 100 intervals: eps held at the minimum, flow and grains bounded",
+          "[stability][coupling]") {
+  using Flow = fluid::ChannelFlow<UGrid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
+  using Scene = CoupledStepper<Flow, Grains, cp::TwoWay<cp::voidfraction::Centre, Drag2>>;
+  // 1 mm grains on the floor of 0.5 mm cells, each grain's whole volume (4x its cell) in its centre cell.
+  const double r = 5e-4, a = 0.05;  // driving acceleration, m/s^2
+  Scene sim([&] { return Flow(UGrid(0.004, 0.004, 0.004, 8, 8, 8), {}, {}, {.acceleration = a}); },
+            Grains(dem::contact::HertzMindlin{}, box(Vec3(0.004, 0.004, 0.004), true)), {},
+            StepperConfig{.dem_dt = 1e-5, .fluid_dt = 1e-3});
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) sim.grains().add_grain(Vec3((i + 0.5) * 2 * r, 1.001 * r, (k + 0.5) * 2 * r), r, 2500.0);
+  Watchdog dog;
+  for (int s = 0; s < 100; ++s) {
+    sim.step();
+    dog(sim);
+    const auto& vf = sim.coupling().void_fraction();
+    REQUIRE(*std::min_element(vf.eps.begin(), vf.eps.end()) == vf.minimum);  // packed cells sit at the floor
+    REQUIRE(vf.clamped_volume > 0.0);
+  }
+  // The free fluid could not go faster than the drive alone over 0.1 s; the grains stay on the floor.
+  CHECK(sim.fluid().max_velocity() < a * sim.time());
+  CHECK(sim.grains().max_speed() < 0.01);
+  for (std::size_t i = 0; i < sim.grains().size(); ++i)
+    CHECK(sim.grains().particles().get<dem::field::Position>(i).y() == Approx(r).epsilon(0.01));
+}
+
+TEST_CASE("a CFL spike from a velocity burst: the adaptive step shrinks at once and stays bounded; with a fixed step "
+          "the watchdog stops the run with the CFL named", "[stability][fluid]") {
+  auto make = [] {
+    StillFluid f(UGrid(0.04, 0.02, 0.02, 16, 16, 8), {});
+    f.set_laminar(0.2);
+    return f;
+  };
+  CoupledStepper<StillFluid, NoGrains> sim(make, NoGrains{}, {}, StepperConfig{.cfl = 0.5});
+  for (int s = 0; s < 5; ++s) sim.step();
+  const double dt_calm = sim.last_dt();
+  sim.fluid().set_laminar(2.0);  // a burst: ten times the velocity, at once
+  const double u_burst = sim.fluid().max_velocity();
+  Watchdog dog({.max_cfl = 0.55});
+  for (int s = 0; s < 20; ++s) {
+    sim.step();
+    dog(sim);  // throws (fails the case) if a step ran above CFL 0.55
+    if (s == 0) CHECK(sim.last_dt() < 0.11 * dt_calm);
+    REQUIRE(sim.fluid().max_velocity() <= u_burst * (1 + 1e-9));  // decays, never grows
+  }
+  CHECK(sim.fluid().max_divergence() < 1e-9);
+
+  CoupledStepper<StillFluid, NoGrains> fixed(make, NoGrains{}, {}, StepperConfig{.fluid_dt = dt_calm});
+  for (int s = 0; s < 5; ++s) fixed.step();
+  fixed.fluid().set_laminar(2.0);
+  const RunResult res = run(fixed, 1.0, [](auto&, const std::string&) {}, Watchdog{});
+  CHECK_FALSE(res.completed);
+  CHECK(res.reason.find("CFL") != std::string::npos);
+  CHECK(res.steps == 6);  // stopped after the first step at the burst
+}
+
+TEST_CASE("the DEM step changed at every step (5 and 1.7 us alternating): total energy never grows, the heap settles",
+          "[stability][dem]") {
+  const double r = 2.5e-4, rho = 2500.0, g = 9.81;
+  Grains gr(dem::contact::HertzMindlin{}, box(Vec3(0.004, 0.01, 0.004), true));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        gr.add_grain(Vec3(0.0014 + 2.4 * r * i + 1e-5 * j, 0.002 + 2.4 * r * j, 0.0014 + 2.4 * r * k), r, rho);
+  auto energy = [&] {
+    double e = gr.kinetic_energy();
+    for (std::size_t i = 0; i < gr.size(); ++i)
+      e += gr.particles().get<dem::field::Mass>(i) * g * gr.particles().get<dem::field::Position>(i).y();
+    return e;
+  };
+  const double e0 = energy(), scale = e0;
+  double worst = 0;
+  for (int s = 0; s < 30000; ++s) {
+    gr.step(s % 2 == 0 ? 5e-6 : 1.7e-6);
+    REQUIRE(energy() <= e0 + 1e-9 * scale);
+    worst = std::max(worst, gr.max_overlap_ratio());
+  }
+  CHECK(worst < 0.05);
+  CHECK(gr.max_speed() < 0.01);
+  for (std::size_t i = 0; i < gr.size(); ++i) CHECK(gr.particles().get<dem::field::Position>(i).y() < 0.002);  // fell
+}
+
+TEST_CASE("400 grains leaving through the outflow in one sub-step are all recorded and removed; "
+          "the scene runs on empty", "[stability][coupling]") {
+  using F = cp::Forces<cp::force::Drag<cp::drag::Gidaspow>>;
+  using Scene = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  const double L = 0.012, r = 1e-4, rho = 2500.0;
+  auto cfg = box(Vec3(L, L, L), false, Vec3::Zero());
+  cfg.domain.periodic = {false, false, true};
+  cfg.outflow = {.enabled = true, .axis = 0, .position = 0.01};
+  cfg.allow_unsafe_dt = true;  // no contacts: the grains never touch
+  Scene sim([&] { return StillFluid(UGrid(L, L, L, 8, 8, 8), {}, {}, {.acceleration = 0.0}); },
+            Grains(dem::contact::HertzMindlin{}, cfg), {}, StepperConfig{.dem_dt = 5e-6, .fluid_dt = 1e-4});
+  // A 20 x 20 sheet 1 um before the face at 1 m/s (5 um per sub-step), and 3 grains at rest exactly on it.
+  const double pitch = L / 20;
+  for (int j = 0; j < 20; ++j)
+    for (int k = 0; k < 20; ++k)
+      sim.grains().add_grain(Vec3(0.01 - 1e-6, (j + 0.5) * pitch, (k + 0.5) * pitch), r, rho, Vec3(1.0, 0, 0));
+  for (int k = 0; k < 3; ++k) sim.grains().add_grain(Vec3(0.01, pitch, (4 * k + 3) * pitch), r, rho);  // between rows
+  const double m = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  Watchdog dog;
+  sim.step();
+  dog(sim);
+  const auto& out = sim.grains().outflow();
+  REQUIRE(out.size() == 400);  // all of them, in the first sub-step of the interval
+  CHECK(out.total_mass() == Approx(400 * m).epsilon(1e-12));
+  CHECK(std::all_of(out.times.begin(), out.times.end(), [&](double t) { return t == out.times.front(); }));
+  CHECK(out.times.front() == Approx(5e-6).epsilon(1e-12));
+  CHECK(sim.grains().size() == 3);  // a centre exactly on the face has not crossed it
+  for (int s = 0; s < 20; ++s) {
+    sim.step();
+    dog(sim);
+  }
+  // The three on the face leave too once the water the sheet set moving nudges them across:
+  // every grain is either in the scene or recorded, once, with its mass.
+  CHECK(sim.grains().size() + out.size() == 403);
+  CHECK(out.total_mass() + static_cast<double>(sim.grains().size()) * m == Approx(403 * m).epsilon(1e-12));
+  std::vector<std::uint64_t> ids = out.ids;
+  std::sort(ids.begin(), ids.end());
+  CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+  CHECK(sim.grains().max_speed() < 1e-3);   // the ones at rest only feel the water the sheet set moving
+  CHECK(sim.fluid().max_velocity() < 1.0);  // never faster than the grains that pushed it
+  CHECK(sim.fluid().max_velocity() > 0.0);
+}
+
+TEST_CASE("a thousand-to-one ratio of the largest to the smallest cell: laminar flow stays Poiseuille, divergence-free "
+          "and at its flow rate", "[stability][fluid]") {
+  using Flow = fluid::ChannelFlow<GGrid, fluid::sgs::None, fluid::forcing::ConstantFlowRate>;
+  const double ub = 0.05;
+  CoupledStepper<Flow, NoGrains> sim([&] {
+    Flow f(GGrid(0.3, 0.02, 0.15, 8, 64, 4, grid::GeometricStretching{.expansion_ratio = 40.0}), {}, {},
+           {.bulk_velocity = ub});
+    f.set_laminar(ub);
+    return f;
+  }, NoGrains{}, {}, StepperConfig{.cfl = 0.5});
+  const auto& g = sim.fluid().grid();
+  double lo = 1e300, hi = 0;
+  for (int j = 0; j < g.ny(); ++j) lo = std::min(lo, g.dy(j)), hi = std::max(hi, g.dy(j));
+  hi = std::max({hi, g.dx(), g.dz()});
+  REQUIRE(hi / lo >= 1000.0);
+  Watchdog dog;
+  for (int s = 0; s < 40; ++s) {
+    sim.step();
+    dog(sim);
+  }
+  CHECK(sim.fluid().bulk_velocity() == Approx(ub).epsilon(1e-10));
+  CHECK(sim.fluid().max_velocity() <= 1.5 * ub * 1.01);
+  CHECK(sim.fluid().max_divergence() * lo / ub < 1e-10);
+  double worst = 0;  // against Poiseuille, cell by cell
+  for (int j = 0; j < g.ny(); ++j) {
+    const double e = g.yc(j) / (0.5 * g.ly()) - 1.0;
+    worst = std::max(worst, std::abs(sim.fluid().u()(0, j, 0) - 1.5 * ub * (1 - e * e)));
+  }
+  CHECK(worst < 0.01 * ub);
 }
 
 // Proved elsewhere (one line each):
