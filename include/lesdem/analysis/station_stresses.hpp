@@ -18,8 +18,11 @@ class StationStresses {
  public:
   /// The moments of one cell, m/s and m^2/s^2.
   struct Moments {
-    double u_mean = 0, v_mean = 0;  ///< means
-    double uu = 0, vv = 0, uv = 0;  ///< covariances
+    double u_mean = 0;  ///< mean u, m/s
+    double v_mean = 0;  ///< mean v, m/s
+    double uu = 0;      ///< covariance u'u', m^2/s^2
+    double vv = 0;      ///< covariance v'v', m^2/s^2
+    double uv = 0;      ///< covariance u'v', m^2/s^2
   };
 
   /// \param grid the flow's grid (nx, ny, nz, dx, dz)

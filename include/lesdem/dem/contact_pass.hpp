@@ -37,10 +37,14 @@ struct GrainColumns {
   std::size_t n = 0;                ///< grains
 };
 
+/// The grain-grain contact forces of one force evaluation (see the file comment); keeps the
+/// per-thread buffers between evaluations.
+/// \tparam Contact a ContactLaw  \tparam Rolling a RollingResistance  \tparam Rotation grains spin
 template <class Contact, class Rolling, bool Rotation>
 class ContactPass {
  public:
-  using history_type = typename Contact::history_type;
+  using history_type = typename Contact::history_type;  ///< per-contact memory of the law
+  /// True when the law keeps a per-contact history.
   static constexpr bool has_history = !std::is_empty_v<history_type>;
 
   /// Sets F (and T with rotation) to the contact forces (torques) of every touching pair of

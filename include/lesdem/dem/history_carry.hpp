@@ -18,18 +18,20 @@ namespace lesdem::dem {
 /// The old list's rows and histories, kept across a rebuild.
 template <class History>
 struct OldContacts {
-  std::vector<std::uint32_t> offsets, neighbors;  ///< CSR rows of the old list (old indices)
-  std::vector<History> history;                   ///< one per old list entry
-  std::size_t grains = 0;                         ///< grains the old list was built for
-  bool empty() const { return offsets.empty(); }
+  std::vector<std::uint32_t> offsets;    ///< row starts of the old list (old indices)
+  std::vector<std::uint32_t> neighbors;  ///< j of every entry of the old list (old indices)
+  std::vector<History> history;          ///< one per old list entry
+  std::size_t grains = 0;                ///< grains the old list was built for
+  bool empty() const { return offsets.empty(); }  ///< no old list (nothing to carry)
 };
 
 /// Index a grain had in the old list: new_to_old[i] (a removal or re-sort), or i itself
 /// while it was there (nullptr: same indices, grains past old_n are new).
 struct OldIndex {
-  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-  const std::vector<std::size_t>* new_to_old;
-  std::size_t old_n;
+  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();  ///< a new grain
+  const std::vector<std::size_t>* new_to_old;  ///< current index -> old index, or null
+  std::size_t old_n;                           ///< grains of the old list (when new_to_old is null)
+  /// The old index of grain i, or none.
   std::size_t operator()(std::size_t i) const {
     if (new_to_old) return (*new_to_old)[i];
     return i < old_n ? i : none;
