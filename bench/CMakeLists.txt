@@ -14,8 +14,10 @@ endfunction()
 
 lesdem_add_bench(lesdem_bench_core SMOKE "/1024$" SOURCES core/bench_parallel.cpp)
 
-foreach(area IN ITEMS fluid dem coupling stepper studies)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
+# Every area listed must exist: a missing one is an error, never a silently smaller set.
+foreach(area IN ITEMS fluid dem coupling)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    message(FATAL_ERROR "lesdem bench: area '${area}' listed in bench/CMakeLists.txt has no ${area}/CMakeLists.txt")
   endif()
+  add_subdirectory(${area})
 endforeach()

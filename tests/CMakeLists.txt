@@ -18,10 +18,12 @@ endfunction()
 lesdem_add_test_area(lesdem_tests_core core
   core/test_error.cpp core/test_parallel.cpp core/test_progress.cpp core/test_io.cpp)
 
-foreach(area IN ITEMS grid fluid dem coupling stepper analysis stability verification examples failtest barchan bedload tutorial)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
+# Every area listed must exist: a missing one is an error, never a silently smaller suite.
+foreach(area IN ITEMS grid fluid dem coupling analysis stability failtest barchan bedload tutorial)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    message(FATAL_ERROR "lesdem tests: area '${area}' listed in tests/CMakeLists.txt has no ${area}/CMakeLists.txt")
   endif()
+  add_subdirectory(${area})
 endforeach()
 
 add_subdirectory(consumer)

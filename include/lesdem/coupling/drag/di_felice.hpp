@@ -4,6 +4,7 @@
 //   chi = 3.7 - 0.65 exp(-(1.5 - log10 Re_p)^2 / 2),
 //   F_D = (1/2) C_D rho_f (pi d^2/4) eps^2 w (u_f - u_p) eps^(-chi).
 #pragma once
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 
@@ -23,7 +24,7 @@ struct DiFelice {
     const double cd_w = 0.3969 * w + 6.048 * std::sqrt(w * w_over_re) + 23.04 * w_over_re;
     const double log_re = std::log10(std::max(re, 1e-30));
     const double chi = 3.7 - 0.65 * std::exp(-0.5 * (1.5 - log_re) * (1.5 - log_re));
-    const double area = 0.25 * 3.14159265358979323846 * in.diameter * in.diameter;
+    const double area = 0.25 * std::numbers::pi * in.diameter * in.diameter;
     return 0.5 * cd_w * in.fluid_density * area * eps * eps * std::pow(eps, -chi);
   }
 };

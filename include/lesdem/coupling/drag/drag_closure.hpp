@@ -4,6 +4,7 @@
 // every closure in this form lets the grain side integrate drag implicitly (rate K / m)
 // and keeps the w -> 0 limit finite (each closure writes C_D w, never C_D alone).
 #pragma once
+#include <numbers>
 #include <concepts>
 #include <type_traits>
 
@@ -32,7 +33,7 @@ concept DragClosure =
 
 namespace detail {
 /// Volume of a sphere of diameter d.
-constexpr double sphere_volume(double d) { return 3.14159265358979323846 * d * d * d / 6.0; }
+constexpr double sphere_volume(double d) { return std::numbers::pi * d * d * d / 6.0; }
 /// Particle Reynolds number rho w d / mu.
 constexpr double reynolds(const DragInput& in) {
   return in.fluid_density * in.slip_speed * in.diameter / in.viscosity;

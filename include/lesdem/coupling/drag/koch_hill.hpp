@@ -4,6 +4,7 @@
 // A) and MFiX use for moderate Reynolds numbers. The worked example of
 // docs/writing-a-policy.md: it is added exactly as that page says.
 #pragma once
+#include <numbers>
 #include <cmath>
 
 #include "lesdem/coupling/drag/drag_closure.hpp"
@@ -45,7 +46,7 @@ struct KochHill {
     const double eps2 = eps * eps;
     const double f3 = 0.0673 + 0.212 * phi + 0.0232 / (eps2 * eps2 * eps);
     const double re = eps * detail::reynolds(in);
-    return 3.0 * 3.14159265358979323846 * in.viscosity * in.diameter * eps2 * (f0 + 0.5 * f3 * re);
+    return 3.0 * std::numbers::pi * in.viscosity * in.diameter * eps2 * (f0 + 0.5 * f3 * re);
   }
 };
 static_assert(DragClosure<KochHill>);

@@ -3,6 +3,7 @@
 //   C_D = 24/Re (1 + 0.15 Re^0.687) for Re < 1000, 0.44 above;
 //   F_D = (1/2) C_D rho_f (pi d^2 / 4) w (u_f - u_p).
 #pragma once
+#include <numbers>
 #include <cmath>
 
 #include "lesdem/coupling/drag/drag_closure.hpp"
@@ -20,7 +21,7 @@ struct SchillerNaumann {
   }
   /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
-    const double area = 0.25 * 3.14159265358979323846 * in.diameter * in.diameter;
+    const double area = 0.25 * std::numbers::pi * in.diameter * in.diameter;
     return 0.5 * cd_times_slip(detail::reynolds(in), in) * in.fluid_density * area;
   }
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Stokes drag of a single sphere at vanishing Reynolds number: F_D = 3 pi mu d (u_f - u_p).
 #pragma once
+#include <numbers>
+
 #include "lesdem/coupling/drag/drag_closure.hpp"
 
 namespace lesdem::coupling::drag {
@@ -10,7 +12,7 @@ struct Stokes {
   using category = drag_closure_tag;
   /// K in kg/s (F_D = K (u_f - v)), finite at zero slip.
   double coefficient(const DragInput& in) const {
-    return 3.0 * 3.14159265358979323846 * in.viscosity * in.diameter;
+    return 3.0 * std::numbers::pi * in.viscosity * in.diameter;
   }
 };
 static_assert(DragClosure<Stokes>);

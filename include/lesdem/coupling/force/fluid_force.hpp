@@ -6,6 +6,7 @@
 // lift) or not (undisturbed-flow forces: pressure gradient incl. buoyancy, viscous stress;
 // DESIGN.md §3).
 #pragma once
+#include <numbers>
 #include <concepts>
 #include <type_traits>
 
@@ -51,7 +52,7 @@ struct GrainSample {
   double diameter;  ///< m
   double mass;      ///< kg
   /// V_p = pi d^3 / 6, m^3.
-  double volume() const { return 3.14159265358979323846 * diameter * diameter * diameter / 6.0; }
+  double volume() const { return std::numbers::pi * diameter * diameter * diameter / 6.0; }
 };
 
 /// What the forces add up to on one grain over a coupling interval.
