@@ -4,8 +4,8 @@
 // A) and MFiX use for moderate Reynolds numbers. The worked example of
 // docs/writing-a-policy.md: it is added exactly as that page says.
 #pragma once
-#include <numbers>
 #include <cmath>
+#include <numbers>
 
 #include "lesdem/coupling/drag/drag_closure.hpp"
 

@@ -6,8 +6,8 @@
 // lift) or not (undisturbed-flow forces: pressure gradient incl. buoyancy, viscous stress;
 // DESIGN.md §3).
 #pragma once
-#include <numbers>
 #include <concepts>
+#include <numbers>
 #include <type_traits>
 
 #include "lesdem/core/vec3.hpp"
