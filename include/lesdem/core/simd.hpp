@@ -19,3 +19,13 @@
 #else
 #define LESDEM_SIMD
 #endif
+
+// LESDEM_ALWAYS_INLINE marks a small function called inside a LESDEM_SIMD loop (a policy's
+// per-contact term): a call the compiler declines to inline (it weighs the whole translation
+// unit, so a large program's loop can lose what a benchmark's keeps) stops the loop from
+// vectorising. Seen on the rolling torque in the barchan scene's contact loop.
+#if defined(__GNUC__) || defined(__clang__)
+#define LESDEM_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define LESDEM_ALWAYS_INLINE inline
+#endif

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lesdem/core/error.hpp"
+#include "lesdem/core/simd.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/contact/tangential_spring.hpp"
 #include "lesdem/dem/detail/restitution.hpp"
@@ -56,7 +57,7 @@ struct HertzNormal {
       gt_ratio[k] = damping > 0.0 ? 2.0 * std::sqrt(g_eff[k] / e_eff[k]) * tangential_damping / damping : 0.0;
   }
   /// Normal force (N, > 0 repulsive); also gives sqrt(R* delta), S_n-based gamma_n.
-  double force(const ContactPoint& cp, double& sq, double& gn) const {
+  LESDEM_ALWAYS_INLINE double force(const ContactPoint& cp, double& sq, double& gn) const {
     const int k = cp.wall ? 1 : 0;
     sq = std::sqrt(cp.r_eff * cp.overlap);
     const double kn = (4.0 / 3.0) * e_eff[k] * sq;
@@ -111,7 +112,7 @@ struct HertzMindlin {
 
   /// Normal and tangential force on i at contact cp; updates the spring h. Branch-free
   /// enough to vectorise across contacts (see System's contact loop).
-  ContactForce force(const ContactPoint& cp, TangentialSpring& h) const {
+  LESDEM_ALWAYS_INLINE ContactForce force(const ContactPoint& cp, TangentialSpring& h) const {
     double sq, gn;
     const double fn = normal.force(cp, sq, gn);
     const int k = cp.wall ? 1 : 0;
@@ -152,7 +153,7 @@ struct HertzFrictionless {
     return c;
   }
   /// Normal force on i at contact cp (no tangential force).
-  ContactForce force(const ContactPoint& cp, NoHistory&) const {
+  LESDEM_ALWAYS_INLINE ContactForce force(const ContactPoint& cp, NoHistory&) const {
     double sq, gn;
     return {normal.force(cp, sq, gn), Vec3::Zero()};
   }

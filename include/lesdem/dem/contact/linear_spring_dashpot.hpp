@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "lesdem/core/error.hpp"
+#include "lesdem/core/simd.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/contact/tangential_spring.hpp"
 #include "lesdem/dem/detail/restitution.hpp"
@@ -52,7 +53,7 @@ struct LinearSpringDashpot {
   }
 
   /// Normal and tangential force on i at contact cp; updates the spring h.
-  ContactForce force(const ContactPoint& cp, TangentialSpring& h) const {
+  LESDEM_ALWAYS_INLINE ContactForce force(const ContactPoint& cp, TangentialSpring& h) const {
     const double kn = normal_stiffness;
     const double gn = damping * std::sqrt(cp.m_eff * kn);
     double fn = kn * cp.overlap - gn * cp.vn;

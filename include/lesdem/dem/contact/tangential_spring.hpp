@@ -6,6 +6,7 @@
 #pragma once
 #include <cmath>
 
+#include "lesdem/core/simd.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 
@@ -24,7 +25,7 @@ namespace detail {
 /// Updates the spring and returns the tangential force on i:
 /// F_t = -k_t xi - gamma_t v_t, and |k_t xi| <= mu |F_n| (sliding: F_t = -mu |F_n| xi/|xi|,
 /// no damping, xi rescaled), exactly as LIGGGHTS' tangential_model_history.
-inline Vec3 tangential_force(TangentialSpring& h, const ContactPoint& cp, double kt, double gt,
+LESDEM_ALWAYS_INLINE Vec3 tangential_force(TangentialSpring& h, const ContactPoint& cp, double kt, double gt,
                              double mu, double fn) {
   Vec3 xi(h.xi[0], h.xi[1], h.xi[2]);
   const double xn = xi.dot(cp.normal);

@@ -8,6 +8,7 @@
 #pragma once
 #include <cstddef>
 
+#include "lesdem/core/simd.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/domain.hpp"
@@ -36,7 +37,7 @@ inline bool touching(double r2, double rs) { return r2 < rs * rs; }
 
 /// A grain-grain contact at distance `dist` (1/dist = inv) along (d0, d1, d2) (from j to i):
 /// normal, overlap, effective radius and mass, time step.
-inline ContactPoint pair_point(double d0, double d1, double d2, double dist, double inv, double ri, double rj,
+LESDEM_ALWAYS_INLINE ContactPoint pair_point(double d0, double d1, double d2, double dist, double inv, double ri, double rj,
                                double mi, double mj, double dt) {
   ContactPoint cp;
   const double rs = ri + rj;
@@ -50,7 +51,7 @@ inline ContactPoint pair_point(double d0, double d1, double d2, double dist, dou
 
 /// A grain-wall contact of a grain of radius ri and mass mi whose centre lies `dist` from
 /// the wall (dist < ri).
-inline ContactPoint wall_point(const PlaneWall& wall, double dist, double ri, double mi, double dt) {
+LESDEM_ALWAYS_INLINE ContactPoint wall_point(const PlaneWall& wall, double dist, double ri, double mi, double dt) {
   ContactPoint cp;
   cp.normal = wall.normal;
   cp.overlap = ri - dist;
@@ -64,14 +65,14 @@ inline ContactPoint wall_point(const PlaneWall& wall, double dist, double ri, do
 /// Completes cp from vr, the velocity of i's centre relative to j's (or the wall's): the
 /// normal part vn, and the tangential velocity of the contact point once the spin part
 /// `spin_velocity` ((a_i w_i + a_j w_j) x n, lever arms a to the contact point) is removed.
-inline void set_relative_motion(ContactPoint& cp, Vec3 vr, const Vec3& spin_velocity) {
+LESDEM_ALWAYS_INLINE void set_relative_motion(ContactPoint& cp, Vec3 vr, const Vec3& spin_velocity) {
   const Vec3& n = cp.normal;
   cp.vn = vr.dot(n);
   vr -= spin_velocity;
   cp.vt = vr - vr.dot(n) * n;
 }
 /// The same without rotation (no spin part).
-inline void set_relative_motion(ContactPoint& cp, const Vec3& vr) {
+LESDEM_ALWAYS_INLINE void set_relative_motion(ContactPoint& cp, const Vec3& vr) {
   const Vec3& n = cp.normal;
   cp.vn = vr.dot(n);
   cp.vt = vr - vr.dot(n) * n;

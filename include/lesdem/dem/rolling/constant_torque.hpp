@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "lesdem/core/error.hpp"
+#include "lesdem/core/simd.hpp"
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
 
 namespace lesdem::dem::rolling {
@@ -32,7 +33,7 @@ struct ConstantTorque {
   /// \param fn normal force magnitude, N
   /// \param omega_rel w_i - w_j (w_i for a wall), rad/s
   /// \param inertia the reduced moment of inertia I* of the contact
-  Vec3 torque(const ContactPoint& cp, double fn, const Vec3& omega_rel, const ReducedInertia& inertia) const {
+  LESDEM_ALWAYS_INLINE Vec3 torque(const ContactPoint& cp, double fn, const Vec3& omega_rel, const ReducedInertia& inertia) const {
     // t / |w_r| = min(T_max / w, I* / dt) = min(T_max dt den, w num) / (w dt den): one
     // division, and no branch (the contact loop stays vectorised); w = 0 gives w_r = 0.
     const Vec3 wr = omega_rel - omega_rel.dot(cp.normal) * cp.normal;
