@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "lesdem/core/parallel.hpp"
+#include "lesdem/core/simd.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/contact/contact_law.hpp"
 #include "lesdem/dem/contact_pass.hpp"
@@ -62,51 +63,96 @@ void find_wall_candidates(const std::vector<PlaneWall>& walls, const GrainColumn
 }
 
 /// Adds the force (and torque with rotation) of wall `w` on its candidates `cand` to F (T).
-/// wall_hist: nw histories per grain (null for a law without one).
+/// wall_hist: nw histories per grain (null for a law without one). Candidates are taken in
+/// batches like the grain pairs (contact_pass.hpp): a scan keeps the touching ones, the law
+/// runs on a batch in one vectorised loop, a scalar loop adds the results; each grain touches
+/// a wall once, so thread blocks of candidates write disjoint grains.
 template <bool Rotation, class Contact, class Rolling>
 void add_wall_contacts(const std::vector<PlaneWall>& walls, std::size_t w, const std::vector<std::uint32_t>& cand,
-                       const GrainColumns& g, const Contact& law_in, const Rolling& rolling, double dt,
+                       const GrainColumns& g, const Contact& law_in, const Rolling& rolling_in, double dt,
                        typename Contact::history_type* wall_hist, detail::GrainLoops loops, double* F, double* T) {
   using history_type = typename Contact::history_type;
   constexpr bool has_history = !std::is_empty_v<history_type>;
+  constexpr int capacity = 64;
+  struct Batch {
+    alignas(64) std::uint32_t i[capacity];
+    alignas(64) double dist[capacity];
+    alignas(64) double f[3][capacity], t[3][capacity];
+    history_type h[capacity];
+  };
   const PlaneWall wall = walls[w];
   const std::size_t nw = walls.size();
   const double* x = g.x;
   const double* v = g.v;
   const double* rad = g.radius;
   const double* mass = g.mass;
+  [[maybe_unused]] const double* omega = g.omega;
+  [[maybe_unused]] const double* inertia = g.inertia;
   const Contact law = law_in;
-  loops.for_each("lesdem::dem::wall_contact", 0, static_cast<std::ptrdiff_t>(cand.size()), [&](std::ptrdiff_t c) {
-    const std::size_t i = cand[static_cast<std::size_t>(c)];
-    const double dist = wall_distance(wall, x + 3 * i), ri = rad[i];
-    history_type local{};
-    history_type& h = [&]() -> history_type& {
-      if constexpr (has_history) return wall_hist[i * nw + w]; else return local;
-    }();
-    if (dist >= ri) {
-      h.reset();
-      return;
+  [[maybe_unused]] const Rolling rolling = rolling_in;
+  auto evaluate = [&](Batch& bt, int m) {
+    LESDEM_SIMD
+    for (int q = 0; q < m; ++q) {
+      const std::size_t i = bt.i[q];
+      const double ri = rad[i];
+      ContactPoint cp = detail::wall_point(wall, bt.dist[q], ri, mass[i], dt);
+      const Vec3& n = cp.normal;
+      Vec3 vr;
+      for (int c = 0; c < 3; ++c) vr[c] = v[3 * i + c] - wall.velocity[c];
+      [[maybe_unused]] double a = 0.0;
+      [[maybe_unused]] Vec3 wi;
+      if constexpr (Rotation) {
+        for (int c = 0; c < 3; ++c) wi[c] = omega[3 * i + c];
+        a = ri - 0.5 * cp.overlap;
+        detail::set_relative_motion(cp, vr, a * wi.cross(n));
+      } else {
+        detail::set_relative_motion(cp, vr);
+      }
+      const ContactForce cf = law.force(cp, bt.h[q]);
+      for (int c = 0; c < 3; ++c) bt.f[c][q] = cf.fn * n[c] + cf.ft[c];
+      if constexpr (Rotation) {
+        Vec3 tq = -a * n.cross(cf.ft);
+        if constexpr (Rolling::enabled) tq += rolling.torque(cp, cf.fn, wi, ReducedInertia{inertia[i], 1.0});
+        for (int c = 0; c < 3; ++c) bt.t[c][q] = tq[c];
+      }
     }
-    ContactPoint cp = detail::wall_point(wall, dist, ri, mass[i], dt);
-    const Vec3& n = cp.normal;
-    const Vec3 vr = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]) - wall.velocity;
-    [[maybe_unused]] double a = 0.0;
-    [[maybe_unused]] Vec3 wi;
-    if constexpr (Rotation) {
-      wi = Eigen::Map<const Vec3>(g.omega + 3 * i);
-      a = ri - 0.5 * cp.overlap;
-      detail::set_relative_motion(cp, vr, a * wi.cross(n));
-    } else {
-      detail::set_relative_motion(cp, vr);
+  };
+  auto scatter = [&](const Batch& bt, int m) {
+    for (int q = 0; q < m; ++q) {
+      const std::size_t i = bt.i[q];
+      if constexpr (has_history) wall_hist[i * nw + w] = bt.h[q];
+      for (int c = 0; c < 3; ++c) F[3 * i + c] += bt.f[c][q];
+      if constexpr (Rotation)
+        for (int c = 0; c < 3; ++c) T[3 * i + c] += bt.t[c][q];
     }
-    const ContactForce cf = law.force(cp, h);
-    Eigen::Map<Vec3>(F + 3 * i) += cf.fn * n + cf.ft;
-    if constexpr (Rotation) {
-      Vec3 tq = -a * n.cross(cf.ft);
-      if constexpr (Rolling::enabled) tq += rolling.torque(cp, cf.fn, wi, ReducedInertia{g.inertia[i], 1.0});
-      Eigen::Map<Vec3>(T + 3 * i) += tq;
+  };
+  auto block = [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+    Batch bt;
+    int q = 0;
+    for (std::ptrdiff_t k = b; k < e; ++k) {
+      const std::size_t i = cand[static_cast<std::size_t>(k)];
+      const double dist = wall_distance(wall, x + 3 * i);
+      bt.i[q] = static_cast<std::uint32_t>(i), bt.dist[q] = dist;
+      if constexpr (has_history) {  // a grain that does not touch forgets; one that does
+        bt.h[q] = wall_hist[i * nw + w];  // gets its history back from the batch
+        wall_hist[i * nw + w].reset();
+      } else {
+        bt.h[q] = history_type{};
+      }
+      q += dist < rad[i];
+      if (q == capacity) {
+        evaluate(bt, q), scatter(bt, q);
+        q = 0;
+      }
     }
-  });
+    if (q > 0) evaluate(bt, q), scatter(bt, q);
+  };
+  const auto nc = static_cast<std::ptrdiff_t>(cand.size());
+  if (loops.threads == 1 || nc < 2) {
+    block(0, nc);
+  } else {
+    lesdem::parallel_blocks("lesdem::dem::wall_contact", 0, nc, [&](int, std::ptrdiff_t b, std::ptrdiff_t e) { block(b, e); });
+  }
 }
 
 }  // namespace lesdem::dem
