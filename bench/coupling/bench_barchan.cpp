@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "lesdem/presets.hpp"
 
@@ -47,7 +48,7 @@ Grains make_grains(const Case& c) {
   Grains g(ld::dem::contact::HertzMindlin{}, cfg, ld::dem::rolling::ConstantTorque{0.05});
   // A cubic lattice cone (spacing 1.01 d) holding the preset's grains, filled from the floor up.
   const double d = 0.5e-3, a = 1.01 * d;
-  const double h = 3.0 * static_cast<double>(c.grains) * a * a * a / (M_PI * c.pile_radius * c.pile_radius);
+  const double h = 3.0 * static_cast<double>(c.grains) * a * a * a / (std::numbers::pi * c.pile_radius * c.pile_radius);
   long long added = 0;
   for (int iy = 0; added < c.grains; ++iy) {
     const double y = 0.5 * d + iy * a, rmax = c.pile_radius * (1.0 - y / (1.3 * h));

@@ -37,20 +37,32 @@ TEST_CASE("scene advisor rejects invalid input clearly", "[coupling][advisor]") 
 
 #include "lesdem/presets.hpp"
 
-TEST_CASE("advise(scene) reads its flags from the scene's type and its sizes from its state", "[coupling][advisor]") {
+namespace {
+// The paper's grid in a small box (two-sided grading, first cell 5.42e-5 m) with a floor:
+// a scene of type Scene whose grains are added by the test.
+const lesdem::presets::PaperGrid& box_grid() {
+  static const lesdem::presets::PaperGrid g(0.02, 0.05, 0.02, 8, 150, 8, lesdem::grid::GeometricStretching{19.0});
+  return g;
+}
+template <class Scene>
+Scene box_scene() {
   using namespace lesdem;
-  using Scene = presets::PaperBarchan;
-  // The paper's grid in a small box: two-sided grading, first cell 5.42e-5 m.
-  const presets::PaperGrid g(0.02, 0.05, 0.02, 8, 150, 8, grid::GeometricStretching{19.0});
-  auto fluid = [&] {
-    return presets::PaperFluid(g, fluid::FluidProperties{1000.0, 1e-6}, fluid::sgs::Wale{}, fluid::forcing::ConstantFlowRate{0.0});
+  auto fluid = [] {
+    return presets::PaperFluid(box_grid(), fluid::FluidProperties{1000.0, 1e-6}, fluid::sgs::Wale{}, fluid::forcing::ConstantFlowRate{0.0});
   };
   dem::SystemConfig cfg;
   cfg.domain.hi = Vec3(0.02, 0.05, 0.02);
   cfg.domain.periodic = {true, false, true};
   cfg.walls = {dem::PlaneWall::floor(0.0)};
-  Scene sim(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
-            StepperConfig{.dem_dt = 5e-6});
+  return Scene(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
+               StepperConfig{.dem_dt = 5e-6});
+}
+}  // namespace
+
+TEST_CASE("advise(scene) reads its flags from the scene's type and its sizes from its state", "[coupling][advisor]") {
+  using namespace lesdem;
+  const presets::PaperGrid& g = box_grid();
+  auto sim = box_scene<presets::PaperBarchan>();
   CHECK_THROWS_WITH(advise(sim, 0.0168), Catch::Contains("grains") && Catch::Contains("add the grains first"));
   for (int q = 0; q < 4; ++q) sim.grains().add_grain(Vec3(0.004 * (q + 1), 0.01, 0.01), 2.5e-4, 2500.0);
   const SceneDescription sc = describe_scene(sim, 0.0168);
@@ -70,8 +82,7 @@ TEST_CASE("advise(scene) reads its flags from the scene's type and its sizes fro
                                      coupling::TwoWay<coupling::voidfraction::Kernel,
                                                       coupling::Forces<coupling::force::Drag<coupling::drag::Gidaspow>,
                                                                        coupling::force::PressureGradient>>>;
-  NoAddedMass bare(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
-                   StepperConfig{.dem_dt = 5e-6});
+  auto bare = box_scene<NoAddedMass>();
   bare.grains().add_grain(Vec3(0.01, 0.01, 0.01), 2.5e-4, 2500.0);
   const SceneAdvice b = advise(bare, 0.0168);
   REQUIRE(b.warnings.size() == 1);
@@ -81,20 +92,11 @@ TEST_CASE("advise(scene) reads its flags from the scene's type and its sizes fro
 TEST_CASE("advise(scene) warns when a coupled scene has no PressureGradient: its grains get no buoyancy",
           "[coupling][advisor]") {
   using namespace lesdem;
-  const presets::PaperGrid g(0.02, 0.05, 0.02, 8, 150, 8, grid::GeometricStretching{19.0});
-  auto fluid = [&] {
-    return presets::PaperFluid(g, fluid::FluidProperties{1000.0, 1e-6}, fluid::sgs::Wale{}, fluid::forcing::ConstantFlowRate{0.0});
-  };
-  dem::SystemConfig cfg;
-  cfg.domain.hi = Vec3(0.02, 0.05, 0.02);
-  cfg.domain.periodic = {true, false, true};
-  cfg.walls = {dem::PlaneWall::floor(0.0)};
   using DragOnly = CoupledStepper<presets::PaperFluid, presets::PaperGrains,
                                   coupling::TwoWay<coupling::voidfraction::Kernel,
                                                    coupling::Forces<coupling::force::Drag<coupling::drag::Gidaspow>,
                                                                     coupling::force::AddedMass>>>;
-  DragOnly sim(fluid, presets::PaperGrains(dem::contact::HertzMindlin{}, cfg, dem::rolling::ConstantTorque{0.05}), {},
-               StepperConfig{.dem_dt = 5e-6});
+  auto sim = box_scene<DragOnly>();
   sim.grains().add_grain(Vec3(0.01, 0.01, 0.01), 2.5e-4, 2500.0);
   CHECK_FALSE(describe_scene(sim, 0.0168).has_pressure_gradient);
   const SceneAdvice a = advise(sim, 0.0168);

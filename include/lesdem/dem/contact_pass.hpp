@@ -64,7 +64,8 @@ class ContactPass {
     fbuf_.resize(static_cast<std::size_t>(nt));
     tbuf_.resize(static_cast<std::size_t>(nt));
     range_.assign(static_cast<std::size_t>(nt), {0, 0});
-    std::vector<std::size_t> nc(static_cast<std::size_t>(nt), 0);
+    nc_.assign(static_cast<std::size_t>(nt), 0);  // kept: no allocation per force evaluation
+    auto& nc = nc_;
     lesdem::parallel_blocks("lesdem::dem::contact", 0, static_cast<std::ptrdiff_t>(n), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       const auto ts = static_cast<std::size_t>(t);
       if (t == 0) {
@@ -225,6 +226,7 @@ class ContactPass {
 
   std::vector<std::vector<double>> fbuf_, tbuf_;
   std::vector<std::pair<std::size_t, std::size_t>> range_;
+  std::vector<std::size_t> nc_;  // touching pairs per thread
 };
 
 }  // namespace lesdem::dem

@@ -21,7 +21,6 @@ struct OldContacts {
   std::vector<std::uint32_t> offsets;    ///< row starts of the old list (old indices)
   std::vector<std::uint32_t> neighbors;  ///< j of every entry of the old list (old indices)
   std::vector<History> history;          ///< one per old list entry
-  std::size_t grains = 0;                ///< grains the old list was built for
   bool empty() const { return offsets.empty(); }  ///< no old list (nothing to carry)
 };
 

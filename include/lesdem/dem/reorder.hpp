@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The two places grain indices change, at the end of a step: grains past the outflow face
-// are removed (and recorded), and every resort_interval steps the rest are put in Morton
-// order (neighbours close in memory). Both produce new_to_old, the storage order to keep.
+// are removed and recorded (the step's drift pass tells whether any is), and every
+// resort_interval steps the rest are put in Morton order (neighbours close in memory). Both
+// produce new_to_old, the storage order to keep.
 #pragma once
 #include <algorithm>
 #include <cstddef>
@@ -9,21 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "lesdem/dem/detail/grain_loops.hpp"
 #include "lesdem/dem/domain.hpp"
 #include "lesdem/dem/neighbor_list.hpp"
 
 namespace lesdem::dem {
-
-/// True when some grain centre lies past the outflow face (a pass over the grains; a step
-/// takes the answer from its drift pass instead).
-inline bool any_past_outflow(const Outflow& out, const double* x, std::size_t n, detail::GrainLoops loops) {
-  if (!out.enabled) return false;
-  const int ax = out.axis;
-  const double face = out.position;
-  return loops.sum("lesdem::dem::outflow_count", 0, static_cast<std::ptrdiff_t>(n), 0LL,
-                   [&](std::ptrdiff_t i) { return x[3 * i + ax] > face ? 1LL : 0LL; }) > 0;
-}
 
 /// Storage indices to keep, in order: all of [0, n) but, when `remove`, the grains past the
 /// outflow face, which are appended to `record` (id, mass, time) instead.

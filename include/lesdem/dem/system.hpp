@@ -202,7 +202,7 @@ class System {
                                                           cfg_.gravity, ext, cfg_.outflow.enabled ? cfg_.outflow.axis : -1, loops());
     if (!list_valid_ || 4.0 * moved.disp2 > skin_ * skin_) rebuild(nullptr);
     compute_forces();
-    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), p_.template data<field::Force>(), cfg_.gravity, ext, loops());
+    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), cfg_.gravity, ext, loops());
     time_ += dt;
     ++steps_;
     end_of_step(cfg_.outflow.enabled && moved.lead > cfg_.outflow.position);
@@ -400,7 +400,6 @@ class System {
         old.offsets.assign(list_.offsets(), list_.offsets() + old_n + 1);
         old.neighbors.assign(list_.neighbors(), list_.neighbors() + list_.num_pairs());
         old.history.swap(hist_);
-        old.grains = old_n;
       }
     }
     list_.build(x, rad, n, cfg_.domain, skin_, threads() > 1);

@@ -18,7 +18,7 @@ namespace lesdem::dem {
 /// Grain columns the kick writes (omega, torque, inertia: null without rotation).
 struct KickColumns {
   double* v = nullptr;              ///< velocities, 3 n
-  const double* force = nullptr;    ///< 3 n
+  double* force = nullptr;          ///< 3 n (the hook's explicit force is added to it)
   const double* mass = nullptr;     ///< n
   double* omega = nullptr;          ///< 3 n (rotation only)
   const double* torque = nullptr;   ///< 3 n (rotation only)
@@ -74,18 +74,11 @@ inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3
   }
 }
 
-/// Half kick of h seconds of every grain.
-template <bool Rotation, class External>
-void half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops) {
-  loops.for_each("lesdem::dem::kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t i) {
-    kick_grain<Rotation>(static_cast<std::size_t>(i), h, c, g, ext);
-  });
-}
-
 /// The hook's explicit force added to F, then the half kick, grain by grain in one pass (the
-/// same arithmetic as add_external_forces followed by half_kick: both touch grain i only).
+/// same arithmetic as add_external_forces followed by a kick: both touch grain i only).
 template <bool Rotation, class External>
-void force_and_half_kick(double h, const KickColumns& c, double* F, const Vec3& g, External& ext, detail::GrainLoops loops) {
+void force_and_half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops) {
+  double* F = c.force;
   loops.for_each("lesdem::dem::force_kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t ii) {
     const auto i = static_cast<std::size_t>(ii);
     if constexpr (External::has_force) {
@@ -114,14 +107,8 @@ inline double drift_grain(std::size_t i, double dt, double* x, const double* v, 
   return d2;
 }
 
-/// x += dt v; returns the largest squared displacement from x_ref (3 n).
-inline double drift(double dt, double* x, const double* v, const double* x_ref, std::size_t n, detail::GrainLoops loops) {
-  return loops.max("lesdem::dem::drift", 0, static_cast<std::ptrdiff_t>(n), 0.0,
-                   [&](std::ptrdiff_t i) { return drift_grain(static_cast<std::size_t>(i), dt, x, v, x_ref); });
-}
-
 /// The first half kick (h) and the drift (dt) of velocity Verlet, grain by grain in one
-/// pass (the same arithmetic as half_kick then drift), with the extent of the move;
+/// pass (a kick, then x += dt v), with the extent of the move;
 /// `lead_axis` < 0: no outflow axis to watch.
 template <bool Rotation, class External>
 DriftExtent kick_and_drift(double h, double dt, const KickColumns& c, double* x, const double* x_ref, const Vec3& g,

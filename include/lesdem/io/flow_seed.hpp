@@ -43,17 +43,25 @@ void write_flow_seed(const std::filesystem::path& path, const Flow& flow) {
   w.write(path);
 }
 
+namespace detail {
+/// True when the open seed `r` was written on the grid of `flow`; throws lesdem::Error when
+/// `r` is not a flow seed.
+template <class Flow>
+bool seed_grid_matches(const CheckpointReader& r, const Flow& flow) {
+  r.expect_string("seed/kind", flow_seed_kind);
+  const auto& g = flow.grid();
+  return r.get_int64("seed/nx") == g.nx() && r.get_int64("seed/ny") == g.ny() && r.get_int64("seed/nz") == g.nz() &&
+         r.get_double("seed/lx") == g.lx() && r.get_double("seed/lz") == g.lz() &&
+         r.template get_vector<double>("seed/yf") == g.y_faces();
+}
+}  // namespace detail
+
 /// True when the seed at `path` was written on the grid of `flow` (same cells, lengths and
 /// wall-normal faces); false for another grid. Throws lesdem::Error for a file that is not a
 /// readable flow seed.
 template <class Flow>
 bool flow_seed_matches(const std::filesystem::path& path, const Flow& flow) {
-  const CheckpointReader r(path);
-  r.expect_string("seed/kind", detail::flow_seed_kind);
-  const auto& g = flow.grid();
-  return r.get_int64("seed/nx") == g.nx() && r.get_int64("seed/ny") == g.ny() && r.get_int64("seed/nz") == g.nz() &&
-         r.get_double("seed/lx") == g.lx() && r.get_double("seed/lz") == g.lz() &&
-         r.template get_vector<double>("seed/yf") == g.y_faces();
+  return detail::seed_grid_matches(CheckpointReader(path), flow);
 }
 
 /// Replaces the velocity of `flow` by the seed at `path` (pressure, clock and statistics are
@@ -61,9 +69,9 @@ bool flow_seed_matches(const std::filesystem::path& path, const Flow& flow) {
 /// seed of another grid.
 template <class Flow>
 void read_flow_seed(const std::filesystem::path& path, Flow& flow) {
-  if (!flow_seed_matches(path, flow))
-    throw Error("flow seed " + path.string() + " grid", "another grid", "the grid of this flow (cells, lengths, y faces)");
   const CheckpointReader r(path);
+  if (!detail::seed_grid_matches(r, flow))
+    throw Error("flow seed " + path.string() + " grid", "another grid", "the grid of this flow (cells, lengths, y faces)");
   const auto u = r.template get_vector<float>("seed/u");
   const auto v = r.template get_vector<float>("seed/v");
   const auto w = r.template get_vector<float>("seed/w");
