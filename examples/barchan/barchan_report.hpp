@@ -81,7 +81,7 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   io::JsonObject j, timers;
-  j.set("preset", p.preset).set("equations", p.equations).set("forces", p.forces);
+  j.set("preset", p.preset).set("equations", p.equations).set("forces", p.forces).set("coupling", p.choice.describe());
   j.set("grains_initial", o.grains_initial).set("grains_final", o.grains_final);
   j.set("t_c", tc).set("celerity", ts.celerity);
   j.set("L_eq_over_Ldrag", ts.length_eq / l_drag).set("W_eq_over_Ldrag", ts.width_eq / l_drag);

@@ -22,6 +22,7 @@
 #include "bedform_output.hpp"
 #include "dune_study.hpp"
 #include "example_support.hpp"
+#include "coupling_choices.hpp"
 #include "fixed_bed.hpp"
 #include "horn_grains.hpp"
 #include "run_record.hpp"
@@ -47,6 +48,10 @@ using BarchanAveraged = Barchan::with_equations<ld::fluid::equations::VolumeAver
 // The same scene with a shear lift on every grain (absent in the paper's force set):
 // `--set forces=paper+lift`, single-phase equations only.
 using BarchanLift = Barchan::with_force<ld::coupling::force::SaffmanMeiLift>;
+// The same scene with CFDEMcoupling's coupling choices (presets::PaperBarchanCfdem: divided
+// void fraction >= 0.1, drag against the held fluid velocity, added mass's fluid part):
+// `--set scene=cfdem`; each choice also alone (examples/common/coupling_choices.hpp).
+using BarchanCfdem = ld::presets::PaperBarchanCfdem;
 
 namespace {
 
@@ -68,6 +73,9 @@ struct Params {
   double wall_rolling = -1.0;   // grain-floor/lid/inlet mu_r; < 0 = rolling
   std::string equations = "incompressible";  // or "volume-averaged" (eps in the fluid equations)
   std::string forces = "paper";  // or "paper+lift" (Saffman-Mei lift added)
+  // scene (paper | cfdem), min_void_fraction, drag_response, added_mass, coulomb_limit. The
+  // rolling resistance stays with scene=cfdem: without it the pile pours into a flat mound.
+  ld::examples::CouplingChoices choice;
   double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
   // pile
@@ -192,6 +200,9 @@ Params make_preset(const ld::io::CommandLine& cl) {
     throw ld::Error("--set equations", p.equations, "incompressible, volume-averaged");
   p.forces = cl.get_string("forces", p.forces);
   if (p.forces != "paper" && p.forces != "paper+lift") throw ld::Error("--set forces", p.forces, "paper, paper+lift");
+  p.choice = ld::examples::CouplingChoices::read(cl, false);
+  if (p.choice.scene == "cfdem" && (p.forces != "paper" || p.equations != "incompressible"))
+    throw ld::Error("--set scene", p.choice.scene, "paper (cfdem takes forces=paper, equations=incompressible)");
   if (p.forces == "paper+lift" && p.equations != "incompressible")
     throw ld::Error("--set forces", p.forces, "paper with equations=volume-averaged (the lift is built for the single-phase scene)");
   ld::require_positive("lx", p.lx), ld::require_positive("ly", p.ly), ld::require_positive("lz", p.lz);
@@ -244,6 +255,7 @@ Grains make_grains(const Params& p) {
   ld::dem::contact::HertzMindlin law;
   law.youngs_modulus = p.youngs, law.poisson_ratio = p.poisson, law.restitution = p.restitution, law.friction = p.friction;
   law.wall_friction = p.wall_friction;
+  law.coulomb_limit = p.choice.limit();
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, p.wall_rolling});
 }
 
@@ -277,6 +289,9 @@ void check_resumable(const ld::io::CheckpointReader& rd, const Params& p) {
   same("recirculate", p.recirculate ? "1" : "0", rd.get_int64("barchan/recirculate") != 0 ? "1" : "0");
   same("--set equations", p.equations, rd.get_string("barchan/equations"));
   same("--set forces", p.forces, rd.get_string("barchan/forces"));
+  // Runs written before the choices existed ran the paper scene's defaults.
+  same("coupling choices", p.choice.describe(),
+       rd.contains("barchan/coupling") ? rd.get_string("barchan/coupling") : ld::examples::CouplingChoices{}.describe());
 }
 
 // A run resumed into another directory takes its pile and (when it has one) its spin-up along.
@@ -346,8 +361,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 
   // The coupled scene, its fluid at rest (flow rate held at 0) for the pour; a resumed run
   // restores the whole scene and the run's record from its state.bin.
-  Scene sim([&] { return make_fluid<typename Scene::fluid_type>(p, 0.0); }, make_grains(p), {},
-            ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
+  Scene sim([&] { return make_fluid<typename Scene::fluid_type>(p, 0.0); }, make_grains(p),
+            p.choice.template coupling<typename Scene::coupling_type>(), ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
   Grains& grains = sim.grains();
   bx::RunRecord rec;
   std::optional<ld::io::CheckpointReader> state;
@@ -452,6 +467,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));
     w.put("barchan/equations", p.equations);
     w.put("barchan/forces", p.forces);
+    w.put("barchan/coupling", p.choice.describe());
     bx::save_grains(w, "grains", grains);  // the grains' public state, for scripts
     sim.save(w);
     study.save(w);
@@ -545,11 +561,13 @@ int main(int argc, char** argv) {
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
       "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
-      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n",
+      "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n"
+      "  scene (paper | cfdem) min_void_fraction drag_response (parcel | held) added_mass (full | fluid) coulomb_limit (spring | total)\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();
         if (p.forces == "paper+lift") return run<BarchanLift>(cl, p);
+        if (p.choice.scene == "cfdem") return run<BarchanCfdem>(cl, p);
         return p.equations == "volume-averaged" ? run<BarchanAveraged>(cl, p) : run<Barchan>(cl, p);
       });
 }

@@ -17,6 +17,7 @@
 
 #include "lesdem/lesdem.hpp"
 #include "lesdem/analysis/bed_load.hpp"
+#include "coupling_choices.hpp"
 #include "example_support.hpp"
 
 namespace fs = std::filesystem;
@@ -30,6 +31,10 @@ using Fluid = Scene::fluid_type;
 using Grains = Scene::grains_type;
 // The same scene with a shear lift on every grain: `--set forces=paper+lift`.
 using SceneLift = Scene::with_force<ld::coupling::force::SaffmanMeiLift>;
+// The same scene with another void-fraction method: `--set void_fraction=centre|divided`
+// (divided is presets::PaperBarchanCfdem's type; its other choices are runtime parameters).
+using SceneCentre = Scene::with_coupling<ld::coupling::TwoWay<ld::coupling::voidfraction::Centre, ld::presets::PaperForces>>;
+using SceneDivided = ld::presets::PaperBarchanCfdem;
 
 namespace {
 
@@ -53,6 +58,7 @@ struct Params {
   double frame_dt = 0.01;
   long long seed = 2020;
   std::string forces = "paper";  // or "paper+lift"
+  ld::examples::CouplingChoices choice;  // scene, void fraction, drag response, added mass, Coulomb limit
 };
 
 std::vector<std::pair<std::string, std::string>> preset_list() {
@@ -70,6 +76,8 @@ Params make_preset(const ld::io::CommandLine& cl) {
   } else if (p.preset != "study") {
     throw ld::Error("--preset", p.preset, "smoke, study");
   }
+  p.choice = ld::examples::CouplingChoices::read(cl, true);
+  if (p.choice.scene == "cfdem") p.rolling = 0.0;  // LIGGGHTS' default, and the paper's input: none
   auto D = [&](const char* k, double& v) { v = cl.get(k, v); };
   auto I = [&](const char* k, int& v) { v = static_cast<int>(cl.get_int(k, v)); };
   D("lx", p.lx), D("ly", p.ly), D("lz", p.lz), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz), D("first_cell", p.first_cell);
@@ -80,6 +88,8 @@ Params make_preset(const ld::io::CommandLine& cl) {
   p.seed = cl.get_int("seed", p.seed);
   p.forces = cl.get_string("forces", p.forces);
   if (p.forces != "paper" && p.forces != "paper+lift") throw ld::Error("--set forces", p.forces, "paper, paper+lift");
+  if (p.forces == "paper+lift" && p.choice.void_fraction != "kernel")
+    throw ld::Error("--set void_fraction", p.choice.void_fraction, "kernel (with forces=paper+lift)");
   ld::require_positive("lx", p.lx), ld::require_positive("lz", p.lz), ld::require_positive("u_bulk", p.u_bulk);
   ld::require_in_range("bed_depth", p.bed_depth, 2.0 * p.d, 0.4 * p.ly);
   ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
@@ -100,6 +110,7 @@ Grains make_grains(const Params& p) {
   cfg.gravity = gravity;  // buoyancy comes from PressureGradient
   ld::dem::contact::HertzMindlin law;
   law.youngs_modulus = p.youngs, law.poisson_ratio = p.poisson, law.restitution = p.restitution, law.friction = p.friction;
+  law.coulomb_limit = p.choice.limit();
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, -1.0});
 }
 
@@ -146,7 +157,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{0.0, p.first_cell});
   Sim sim([&] { return Fluid(grid, ld::fluid::FluidProperties{p.rho_f, p.nu}, ld::fluid::sgs::Wale{p.cw},
                              ld::fluid::forcing::ConstantFlowRate{0.0}); },
-            make_grains(p), typename Sim::coupling_type{},
+            make_grains(p), p.choice.template coupling<typename Sim::coupling_type>(),
             ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
   Grains& grains = sim.grains();
 
@@ -215,6 +226,10 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double theta_c = bl::threshold_soulsby(galileo);
   ld::io::JsonObject j;
   j.set("preset", p.preset.c_str()).set("forces", p.forces.c_str()).set("grains", n).set("u_bulk", p.u_bulk).set("galileo", galileo);
+  j.set("scene", p.choice.scene.c_str()).set("void_fraction", p.choice.void_fraction.c_str());
+  j.set("min_void_fraction", p.choice.min_void_fraction).set("drag_response", p.choice.drag_response.c_str());
+  j.set("added_mass", p.choice.added_mass.c_str()).set("coulomb_limit", p.choice.coulomb_limit.c_str());
+  j.set("rolling", p.rolling).set("cfl", p.cfl).set("max_fluid_dt", p.max_fluid_dt);
   j.set("phi_bulk", phi_bulk).set("h_bed_initial", h0).set("grid", (std::to_string(p.nx) + "x" + std::to_string(p.ny) + "x" + std::to_string(p.nz)).c_str());
   j.set("tau_bed", tau).set("u_star_bed", std::sqrt(std::max(0.0, tau))).set("theta_bed", theta);
   j.set("theta_bed_stderr", bl::shields_number(st::block_standard_error(taus), s, g0, p.d));
@@ -241,10 +256,14 @@ int main(int argc, char** argv) {
       preset_list(),
       "  --set keys: u_bulk, lx, ly, lz, nx, ny, nz, first_cell, u_tau_guess, cw, cfl, max_fluid_dt, rolling, friction,\n"
       "    restitution, youngs, dem_dt, bed_depth, pour_packing, t_pour, t_hold, t_run, t_skip, frame_dt, seed,\n"
-      "    forces (paper | paper+lift)\n",
+      "    forces (paper | paper+lift), scene (paper | cfdem), void_fraction (kernel | centre | divided),\n"
+      "    min_void_fraction, drag_response (parcel | held), added_mass (full | fluid), coulomb_limit (spring | total)\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();
-        return p.forces == "paper+lift" ? run<SceneLift>(cl, p) : run<Scene>(cl, p);
+        if (p.forces == "paper+lift") return run<SceneLift>(cl, p);
+        if (p.choice.void_fraction == "centre") return run<SceneCentre>(cl, p);
+        if (p.choice.void_fraction == "divided") return run<SceneDivided>(cl, p);
+        return run<Scene>(cl, p);
       });
 }

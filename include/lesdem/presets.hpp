@@ -27,6 +27,22 @@ using PaperForces = coupling::Forces<coupling::force::Drag<coupling::drag::Gidas
 using PaperCoupling = coupling::TwoWay<coupling::voidfraction::Kernel, PaperForces>;
 /// The barchan scene of the paper.
 using PaperBarchan = CoupledStepper<PaperFluid, PaperGrains, PaperCoupling>;
+/// The same scene with the coupling choices CFDEMcoupling's defaults make (the paper's
+/// tools): the divided void fraction (29 sample points) clamped at 0.1, the drag against
+/// a fluid velocity held over each coupling interval, and the added mass's fluid-acceleration
+/// part only. Its parameters are cfdem_coupling(); the paper's LIGGGHTS input has no rolling
+/// resistance either (the examples set mu_r = 0 with this scene).
+using CfdemCoupling = coupling::TwoWay<coupling::voidfraction::Divided, PaperForces>;
+/// The barchan scene with CFDEMcoupling's coupling choices.
+using PaperBarchanCfdem = CoupledStepper<PaperFluid, PaperGrains, CfdemCoupling>;
+/// The parameters of CFDEMcoupling's defaults for CfdemCoupling.
+inline CfdemCoupling cfdem_coupling() {
+  CfdemCoupling c;
+  c.min_void_fraction = 0.1;  // CFDEM's alphaMin
+  c.drag_response = coupling::DragResponse::held;  // implForceDEM: U_f frozen for the interval
+  c.forces.get<coupling::force::AddedMass>().grain_acceleration = false;  // virtualMassForce, splitUrelCalculation
+  return c;
+}
 /// Its halves.
 using PaperLes = CoupledStepper<PaperFluid, NoGrains, NoCoupling>;
 using PaperDem = CoupledStepper<NoFluid, PaperGrains, NoCoupling>;

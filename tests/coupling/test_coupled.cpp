@@ -527,3 +527,69 @@ TEST_CASE("the sampled vorticity of a shear flow is exact, and a resting grain i
     CHECK(std::abs(f.explicit_force.x()) < 1e-12 * lift);
   }
 }
+
+TEST_CASE("held drag: grains relax to the interval's fluid velocity, the parcel response to the mixture's; both return "
+          "exactly what the grains lose",
+          "[coupling][stepper][drag_response]") {
+  // The dense cloud of the stiff two-way case (solid fraction 0.47, grain to fluid mass ratio
+  // 2.2, k dt_fluid = 6): with the fluid velocity held the grains relax towards the still
+  // water, by e^-6 in one interval; with the parcel response they stop at the mixture
+  // velocity v0 * 2.2 / 3.2. The held form returns the whole impulse at the interval's end,
+  // so the water in the cloud's cells overshoots the grains' initial speed (the documented
+  // limit of the held form with long intervals: CFDEM treats the fluid side implicitly).
+  using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>>;
+  using Policy = cp::TwoWay<cp::voidfraction::Centre, F>;
+  using Scene = CoupledStepper<StillFluid, Grains, Policy>;
+  auto run_one = [](cp::DragResponse response, double& fluid_max) {
+    Policy pol;
+    pol.drag_response = response;
+    Scene sim([] { return still_fluid(0.004, 0.016, 0.004, 2, 8, 2); }, box_grains(0.004, 0.016, 0.004, Vec3::Zero()), pol,
+              StepperConfig{.dem_dt = 5e-4, .fluid_dt = 0.2});
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b)
+        for (int c = 0; c < 8; ++c)
+          sim.grains().add_grain(Vec3(2.5e-4 + 5e-4 * a, 0.006 + 2.5e-4 + 5e-4 * b, 2.5e-4 + 5e-4 * c), 2.4e-4, 2500.0,
+                                 Vec3(0.01, 0.0, 0.0));
+    const double p0 = grain_momentum(sim.grains(), 0);
+    sim.step();
+    const double p1 = grain_momentum(sim.grains(), 0);
+    CHECK(std::abs(p1 + fluid_momentum(sim.fluid(), 0) - p0) <= 1e-10 * p0);  // exact exchange
+    fluid_max = sim.fluid().max_velocity();
+    return p1 / p0;  // the grains' mean velocity over v0
+  };
+  double fluid_held = 0, fluid_parcel = 0;
+  const double held = run_one(cp::DragResponse::held, fluid_held);
+  const double parcel = run_one(cp::DragResponse::parcel, fluid_parcel);
+  const double phi = 512 * 4.0 / 3.0 * M_PI * std::pow(2.4e-4, 3) / (4e-3 * 4e-3 * 4e-3);  // the cloud's two cell rows
+  const double mass_ratio = 2500.0 * phi / (1000.0 * (1.0 - phi));
+  INFO("held " << held << " parcel " << parcel << " fluid max " << fluid_held << " / " << fluid_parcel);
+  // Stokes' k = 18 mu / (rho_p d^2) = 31.25 /s at d = 0.48 mm, k dt = 6.25: e^-6.25 = 0.0019,
+  // and the implicit half kicks (k h = 0.008) relax slightly slower than the exponential.
+  CHECK(held == Approx(std::exp(-6.25)).epsilon(0.05));
+  CHECK(parcel == Approx(mass_ratio / (1.0 + mass_ratio)).epsilon(0.05));
+  CHECK(fluid_parcel <= 0.01 * (1 + 1e-12));
+  CHECK(fluid_held > 0.01);
+  Policy bad;
+  bad.drag_response = static_cast<cp::DragResponse>(7);
+  CHECK_THROWS_WITH(Scene([] { return still_fluid(); }, box_grains(0.02, 0.04, 0.02), bad, StepperConfig{.dem_dt = 1e-4, .fluid_dt = 1e-3}),
+                    Catch::Contains("coupling.drag_response = 7") && Catch::Contains("held"));
+}
+
+TEST_CASE("added mass without its grain-acceleration part (CFDEM's virtual mass) leaves the response time m / (3 pi mu d)",
+          "[coupling][stepper][added_mass]") {
+  using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::PressureGradient, cp::force::AddedMass>;
+  using Policy = cp::OneWay<cp::voidfraction::Centre, F>;
+  using Scene = CoupledStepper<StillFluid, Grains, Policy>;
+  const double d = 1e-4, rho_p = 2500.0, rho_f = 1000.0, mu = 1e-3;
+  const double V = M_PI * d * d * d / 6, m = rho_p * V;
+  const double tau = m / (3 * M_PI * mu * d);  // no added inertia
+  const double vt = (m - rho_f * V) * 9.81 / (3 * M_PI * mu * d);
+  Policy pol;
+  pol.forces.get<cp::force::AddedMass>().grain_acceleration = false;
+  Scene sim([] { return still_fluid(); }, box_grains(0.02, 0.04, 0.02), pol, StepperConfig{.dem_dt = tau / 400, .fluid_dt = tau / 40});
+  sim.grains().add_grain(Vec3(0.01, 0.03, 0.01), 0.5 * d, rho_p);
+  sim.run_until(tau);
+  const double t = sim.time();
+  const double v = -sim.grains().particles().get<dem::field::Velocity>(0)[1];
+  CHECK(v == Approx(vt * (1 - std::exp(-t / tau))).epsilon(2e-3));
+}

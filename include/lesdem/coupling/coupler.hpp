@@ -81,6 +81,9 @@ class Coupler {
   Coupler(const Policy& policy, const Fluid& fluid, const Grains& grains)
       : policy_(policy), grid_(fluid.grid()), sampler_(fluid.grid(), grains.gravity()), cells_(fluid.grid()) {
     require_in_range("coupling.min_void_fraction", policy.min_void_fraction, 0.0, 1.0, {false, false});
+    if (policy.drag_response != DragResponse::parcel && policy.drag_response != DragResponse::held)
+      throw Error("coupling.drag_response", std::to_string(static_cast<int>(policy.drag_response)), "parcel (0), held (1)");
+    parcel_response_ = policy.drag_response == DragResponse::parcel;
     // Every parameter of the scene's coupling policies is checked here, once.
     if constexpr (requires { policy.void_fraction.validated(); }) policy_.void_fraction = policy.void_fraction.validated();
     policy_.forces = policy.forces.validated();
@@ -150,7 +153,7 @@ class Coupler {
       auto& d = drag_[i];
       d.effective_mass = m[i] + f.added_mass;
       const double rate = f.drag_coefficient / d.effective_mass;
-      const double ratio = two_way && parcel > 0.0 ? d.effective_mass / (rho * gs.volume() * parcel) : 0.0;
+      const double ratio = two_way && parcel_response_ && parcel > 0.0 ? d.effective_mass / (rho * gs.volume() * parcel) : 0.0;
       d.rate = rate / (1.0 + ratio * half * rate);  // the parcel's response, fixed for the interval
       d.share = ratio / d.effective_mass;
       d.target = s.velocity;
@@ -329,6 +332,7 @@ class Coupler {
   std::vector<double> row_momentum_, cell_momentum_;
   FaceSource source_;
   double interval_ = 0, last_dt_ = 0, eps_interval_ = 0;
+  bool parcel_response_ = true;  // DragResponse::parcel
 };
 
 }  // namespace lesdem::coupling

@@ -12,6 +12,20 @@ namespace lesdem::coupling {
 
 struct coupling_tag {};
 
+/// What fluid velocity a grain's implicit drag relaxes towards during a coupling interval.
+enum class DragResponse {
+  /// The grain drags against its own fluid parcel (rho_f V_p sum_c w eps / (1 - eps)),
+  /// whose velocity loses the impulse the grain receives within the interval (the default:
+  /// a dense bed relaxes to the mixture velocity at any interval length).
+  parcel,
+  /// The fluid velocity is held for the whole interval and the grain relaxes towards it,
+  /// as CFDEMcoupling's implicit DEM-side drag (implForceDEM) does; the fluid receives the
+  /// impulse at the interval's end. Agrees with `parcel` as the interval goes to zero;
+  /// with long intervals in a dense bed the returned impulse can exceed the parcel's
+  /// momentum (the fluid side is explicit here, implicit in CFDEM).
+  held,
+};
+
 namespace detail {
 template <class T>
 struct is_forces : std::false_type {};
@@ -36,6 +50,7 @@ struct CouplingPolicy {
   VoidFraction void_fraction{};  ///< spreading method and its parameters
   ForceList forces{};            ///< the forces and their parameters
   double min_void_fraction = 0.3;  ///< clamp of eps, accepted (0, 1)
+  DragResponse drag_response = DragResponse::parcel;  ///< see DragResponse
 };
 
 /// The fluid drives the grains; nothing goes back.

@@ -95,6 +95,7 @@ struct HertzMindlin {
   double wall_youngs_modulus = 0.0;  ///< E of the walls, Pa; 0 = same material as the grains
   double wall_poisson_ratio = 0.45;  ///< nu of the walls (used when wall_youngs_modulus > 0)
   RestitutionModel restitution_model = RestitutionModel::exact;  ///< see RestitutionModel
+  CoulombLimit coulomb_limit = CoulombLimit::spring;  ///< LIGGGHTS' limit (default) or the strict total
 
   detail::HertzNormal normal{};      ///< derived by validated()
 
@@ -103,6 +104,7 @@ struct HertzMindlin {
     detail::validate_hertz_material(youngs_modulus, poisson_ratio, wall_youngs_modulus, wall_poisson_ratio, restitution);
     require_non_negative("dem.contact.friction", friction);
     require_unset_or_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
+    require_coulomb_limit("dem.contact.coulomb_limit", coulomb_limit);
     HertzMindlin c = *this;
     const bool same = wall_youngs_modulus == 0.0;
     c.normal.setup(youngs_modulus, poisson_ratio, same ? youngs_modulus : wall_youngs_modulus,
@@ -118,7 +120,8 @@ struct HertzMindlin {
     const int k = cp.wall ? 1 : 0;
     const double kt = 8.0 * normal.g_eff[k] * sq;
     const double gt = gn * normal.gt_ratio[k];
-    return {fn, detail::tangential_force(h, cp, kt, gt, grain_or_wall(cp, friction, wall_friction), fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, grain_or_wall(cp, friction, wall_friction), fn,
+                                              coulomb_limit == CoulombLimit::total)};
   }
 
   /// E* of a grain-grain (wall = false) or grain-wall pair, Pa.

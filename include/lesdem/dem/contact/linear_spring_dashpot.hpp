@@ -27,6 +27,7 @@ struct LinearSpringDashpot {
   double friction = 0.5;                      ///< Coulomb mu, >= 0 (grain-grain, and grain-wall unless wall_friction >= 0)
   double wall_friction = -1.0;                ///< grain-wall Coulomb mu, >= 0; < 0 (default) = friction
   RestitutionModel restitution_model = RestitutionModel::exact;  ///< exact: force clamped >= 0, damping calibrated
+  CoulombLimit coulomb_limit = CoulombLimit::spring;  ///< LIGGGHTS' limit (default) or the strict total
 
   double damping = 0.0;      ///< gamma_n / sqrt(m* k_n), derived
   double tangential_damping = 0.0;  ///< gamma_t / sqrt(m* k_t) = -2 beta(e) (as LIGGGHTS), derived
@@ -39,6 +40,7 @@ struct LinearSpringDashpot {
     require_in_range("dem.contact.restitution", restitution, 0.0, 1.0, {false, true});
     require_non_negative("dem.contact.friction", friction);
     require_unset_or_non_negative("dem.contact.wall_friction", wall_friction);  // < 0: same as friction
+    require_coulomb_limit("dem.contact.coulomb_limit", coulomb_limit);
     lesdem::dem::detail::require_restitution_model(restitution_model);
     LinearSpringDashpot c = *this;
     c.tangential_damping = -2.0 * lesdem::dem::detail::restitution_beta(restitution);
@@ -60,7 +62,8 @@ struct LinearSpringDashpot {
     if (!attraction && fn < 0.0) fn = 0.0;
     const double kt = tangential_stiffness_ratio * kn;
     const double gt = tangential_damping * std::sqrt(cp.m_eff * kt);
-    return {fn, detail::tangential_force(h, cp, kt, gt, grain_or_wall(cp, friction, wall_friction), fn)};
+    return {fn, detail::tangential_force(h, cp, kt, gt, grain_or_wall(cp, friction, wall_friction), fn,
+                                              coulomb_limit == CoulombLimit::total)};
   }
 
   /// Undamped contact duration t_c = pi sqrt(m*/k_n) of two equal grains (m* = m/2), or the
