@@ -133,7 +133,8 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
     << (p.recirculate ? " (recirculating: grains leaving at the outlet re-enter at the inlet; the paper: none enter). " : ". ")
     << "Wall time " << num(run_wall) << " s over all sessions (spin-up " << num(spin.wall) << " s, pour " << num(rec.pour_wall)
     << " s, coupled " << num(rec.wall_coupled) << " s, fixed bed " << num(o.fixed.wall) << " s) on " << max_threads()
-    << " thread(s).\n\n";
+    << " thread(s). Coupling: " << p.choice.describe() << ", equations " << p.equations << ", forces " << p.forces
+    << ".\n\n";
   r << "| quantity | this run | paper (Alvarez & Franklin 2020) |\n|---|---|---|\n";
   r << "| Shields number theta (spin-up / final) | " << num(theta_spin) << " / " << num(theta_final)
     << " | 0.04 (case 1), 0.06 (case 2) |\n";

@@ -18,6 +18,19 @@ if(TARGET lesdem-barchan)
   set_tests_properties(example.barchan.smoke example.barchan.outputs PROPERTIES LABELS barchan)
   set_tests_properties(example.barchan.smoke PROPERTIES FIXTURES_REQUIRED barchan_clean_out)
   set_tests_properties(example.barchan.outputs PROPERTIES DEPENDS example.barchan.smoke)
+  # The scene with CFDEMcoupling's coupling choices runs end to end and says so.
+  add_test(NAME example.barchan.smoke_cfdem
+           COMMAND lesdem-barchan --preset smoke --out ${_out}_cfdem --threads 1 --set spinup_from= --set scene=cfdem)
+  set_tests_properties(example.barchan.smoke_cfdem PROPERTIES LABELS barchan
+                       PASS_REGULAR_EXPRESSION "scene cfdem, void fraction divided \\(min 0.1\\), drag response held")
+  add_test(NAME example.barchan.bad_scene
+           COMMAND lesdem-barchan --preset smoke --set scene=cfdem --set equations=volume-averaged --out ${_out}_bad --quiet)
+  set_tests_properties(example.barchan.bad_scene PROPERTIES LABELS barchan WILL_FAIL TRUE)
+  # Fault injection: killed with SIGKILL six times at random moments, resumed each time, the
+  # run ends bit-identical to an uninterrupted one.
+  add_test(NAME example.barchan.kill_and_resume
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh $<TARGET_FILE:lesdem-barchan> ${_out}_killed 6)
+  set_tests_properties(example.barchan.kill_and_resume PROPERTIES LABELS barchan)
   add_test(NAME example.barchan.bad_input COMMAND lesdem-barchan --preset smoke --set pile_radius=-1 --out ${_out}_bad --quiet)
   set_tests_properties(example.barchan.bad_input PROPERTIES LABELS barchan WILL_FAIL TRUE)
   add_test(NAME example.barchan.bad_equations COMMAND lesdem-barchan --preset smoke --set equations=averaged --out ${_out}_bad --quiet)

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Collects scripts/barchan-scenes runs (RUNS/<series>/<scene>_<seed>/summary.json) into a table
+of the dune's measures per scene: each realisation, and per scene the mean and range of C,
+t_c, L, W and L_h over the realisations; the paired differences (same seed, same flow after
+the seed) say whether a scene moves the dune beyond the realisations' spread.
+
+    /usr/bin/python3 scripts/barchan_scenes_report.py RUNS OUT_DIR
+
+writes OUT_DIR/scenes.{csv,json} and prints the table.
+"""
+import csv
+import glob
+import json
+import os
+import statistics
+import sys
+
+KEYS = [("celerity", "C (mm/s)", 1e3), ("t_c", "t_c (s)", 1.0), ("L_eq_over_Ldrag", "L_eq / L_drag", 1.0),
+        ("W_eq_over_Ldrag", "W_eq / L_drag", 1.0), ("Lh_eq_over_Ldrag", "L_h,eq / L_drag", 1.0),
+        ("t_horns_over_tc", "horns first (t / t_c)", 1.0), ("shields_measured", "theta", 1.0),
+        ("grains_final", "grains left", 1.0), ("seconds_per_simulated_second", "wall s per simulated s", 1.0)]
+
+
+def num(x):
+    return x if isinstance(x, (int, float)) and x == x else float("nan")
+
+
+def main(runs, out_dir):
+    rows = []
+    for f in sorted(glob.glob(os.path.join(runs, "*", "*_*", "summary.json"))):
+        s = json.load(open(f))
+        series = os.path.basename(os.path.dirname(os.path.dirname(f)))
+        scene, seed = os.path.basename(os.path.dirname(f)).rsplit("_", 1)
+        r = {"series": series, "scene": scene, "seed": int(seed), "coupling": s.get("coupling", ""),
+             "t_after_seed": s["parameters"].get("t_after_seed"), "u_bulk": s["parameters"].get("u_bulk")}
+        for k, _, scale in KEYS:
+            r[k] = num(s.get(k)) * scale
+        rows.append(r)
+    if not rows:
+        sys.exit("barchan_scenes_report: no runs under " + runs)
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["series"], r["scene"]), []).append(r)
+    summary = []
+    for (series, scene), rs in sorted(groups.items()):
+        g = {"series": series, "scene": scene, "realisations": len(rs)}
+        for k, _, _ in KEYS:
+            v = [r[k] for r in rs if r[k] == r[k]]
+            g[k + "_mean"] = statistics.mean(v) if v else float("nan")
+            g[k + "_min"] = min(v) if v else float("nan")
+            g[k + "_max"] = max(v) if v else float("nan")
+        summary.append(g)
+    # Paired differences against the paper scene of the same series and seed.
+    for r in rows:
+        ref = [q for q in rows if q["series"] == r["series"] and q["scene"] == "paper" and q["seed"] == r["seed"]]
+        r["celerity_over_paired_paper"] = r["celerity"] / ref[0]["celerity"] if ref and ref[0]["celerity"] > 0 else float("nan")
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "scenes.csv"), "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(out_dir, "scenes.json"), "w") as fh:
+        json.dump({"runs": rows, "scenes": summary}, fh, indent=1)
+    print("| series, scene | realisations | " + " | ".join(label for _, label, _ in KEYS) + " |")
+    print("|---" * (len(KEYS) + 2) + "|")
+    for g in summary:
+        cells = ["%.3g (%.3g-%.3g)" % (g[k + "_mean"], g[k + "_min"], g[k + "_max"]) for k, _, _ in KEYS]
+        print("| %s, %s | %d | %s |" % (g["series"], g["scene"], g["realisations"], " | ".join(cells)))
+    for r in rows:
+        if r["scene"] != "paper":
+            print("%s %s seed %d: C / paired paper C = %.3f" % (r["series"], r["scene"], r["seed"], r["celerity_over_paired_paper"]))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
