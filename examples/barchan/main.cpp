@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "lesdem/lesdem.hpp"
+#include "barchan_params.hpp"
 #include "barchan_pile.hpp"
 #include "barchan_report.hpp"
 #include "bedform_output.hpp"
 #include "dune_study.hpp"
 #include "example_support.hpp"
-#include "coupling_choices.hpp"
 #include "fixed_bed.hpp"
 #include "horn_grains.hpp"
 #include "run_record.hpp"
@@ -32,6 +32,7 @@ namespace fs = std::filesystem;
 namespace ld = lesdem;
 namespace ex = lesdem::examples;
 namespace bx = lesdem::examples::barchan;
+using bx::Params;
 
 // ---- the scene: the paper's, one alias -----------------------------------------------------
 // presets::PaperBarchan spells it out: WALE LES on a two-sided geometric grid at a held flow
@@ -54,178 +55,6 @@ using BarchanLift = Barchan::with_force<ld::coupling::force::SaffmanMeiLift>;
 using BarchanCfdem = ld::presets::PaperBarchanCfdem;
 
 namespace {
-
-// ---- the presets ------------------------------------------------------------------------------
-struct Params {
-  std::string preset;
-  // channel, m
-  double lx = 0.3, ly = 0.05, lz = 0.16;
-  int nx = 150, ny = 150, nz = 160;
-  double expansion_ratio = 19.0, first_cell = 0.0;
-  double u_bulk = 0.364, u_tau_guess = 0.0202;  // m/s
-  double nu = 1e-6, rho_f = 1000.0;
-  double cw = 0.325, cfl = 0.5, max_fluid_dt = 2e-3;
-  // grains (Table I)
-  double d = 0.5e-3, rho_p = 2500.0, youngs = 5e6, poisson = 0.45, restitution = 0.1, friction = 0.6;
-  double rolling = 0.05;  // mu_r of rolling::ConstantTorque (0 = none)
-  double wall_friction = -1.0;  // grain-floor/lid/inlet Coulomb mu; < 0 = friction (the paper: one mu)
-  double pour_wall_friction = -1.0;  // the same during the pour only; < 0 = wall_friction
-  double wall_rolling = -1.0;   // grain-floor/lid/inlet mu_r; < 0 = rolling
-  std::string equations = "incompressible";  // or "volume-averaged" (eps in the fluid equations)
-  std::string forces = "paper";  // or "paper+lift" (Saffman-Mei lift added)
-  // scene (paper | cfdem), min_void_fraction, drag_response, added_mass, coulomb_limit. The
-  // rolling resistance stays with scene=cfdem: without it the pile pours into a flat mound.
-  ld::examples::CouplingChoices choice;
-  double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
-  double dem_dt = 5e-6;
-  // pile
-  long long grains = 40000;
-  double pile_radius = 0.025, pile_x = 0.05;  // m, centre from the inlet
-  double pour_packing = 0.33;                 // solid fraction of the random fill before settling
-  // The paper: grains leave at the outlet, none enter. recirculate = 1 makes the grains
-  // periodic in x like the fluid (those leaving re-enter at the inlet): an isolated dune in
-  // its own downstream flux, the dune of an infinite train spaced lx apart.
-  bool recirculate = false;
-  double t_pour = 0.3;                        // s in still water
-  // The single-phase field is imposed on a pile it does not know (the LES carries no void
-  // fraction), so at t = 0 it blows through the pile and shoves its base. t_hold > 0 holds
-  // the grains in place (as the fixed-bed mode does) for that long first, while the two-way
-  // drag stops the through-flow, then releases them; t = 0 is the release. 0 = the paper's.
-  double t_hold = 0.0;
-  // phases, s
-  double t_spinup = 2.0, t_end = 24.0;
-  double frame_dt = 0.05;      // analysis frames (bed map, dune, tracks)
-  double flux_interval = 0.13;  // the paper's counting interval
-  double vtk_dt = 1.0, vtk_fluid_dt = 4.0;
-  double bed_bin = 1e-3;        // bed map bin, m
-  double threshold = 0.75e-3;   // dune footprint threshold, m (1.5 d)
-  double checkpoint_minutes = 30.0;
-  double max_wall_minutes = 0.0;  // stop cleanly (checkpoint) after this wall time; 0 = none
-  double expected_tc = 8.0;       // s, for the progress line and the extrapolation until measured
-  double fixed_bed = 0.0;         // s of fixed-bed fluid statistics after the run (0 = skip)
-  double fixed_bed_mass = 1e5;    // factor on the grains' mass (and inertia) that freezes the bed
-  long long seed = 2020;
-  std::string spinup_from;        // reuse this spin-up checkpoint
-  // A developed field of the preset's grid (io/flow_seed.hpp) to spin up from instead of
-  // from rest, then t_after_seed s of flow; "none" = from rest. The reduced preset ships one.
-  std::string spinup_seed;
-  double t_after_seed = 0.5;
-  std::string write_seed;         // write the spun-up field as a seed here (regenerates data/flow_seeds)
-  double full_spinup = 0, full_pour = 0, full_tc = 0;  // the preset's own values (for the extrapolation)
-};
-
-std::vector<std::pair<std::string, std::string>> preset_list() {
-  return {{"smoke", "tiny channel, ~300 grains, a few hundredths of a second per phase: the ctest end-to-end run"},
-          {"reduced", "same grains, fluid and Shields number (case 1), R = 12.5 mm pile of 5,000 grains, "
-                      "0.14 x 0.025 x 0.06 m channel, 56 x 48 x 48 wall-resolved cells (default)"},
-          {"paper-case1", "the paper's case 1: Re = 14,700, 0.3 x 0.05 x 0.16 m, 150 x 150 x 160, 40,000 grains, R = 25 mm"},
-          {"paper-case2", "the paper's case 2: Re = 18,200, same domain and grains"}};
-}
-
-Params make_preset(const ld::io::CommandLine& cl) {
-  Params p;
-  p.preset = cl.preset();
-  if (p.preset == "smoke") {
-    p.lx = 0.04, p.ly = 0.016, p.lz = 0.03;
-    p.nx = 10, p.ny = 16, p.nz = 12;
-    p.expansion_ratio = 4.0;
-    p.u_bulk = 0.3, p.u_tau_guess = 0.02;
-    p.grains = 300, p.pile_radius = 0.005, p.pile_x = 0.012;
-    p.t_spinup = 0.03, p.t_pour = 0.03, p.t_end = 0.04;
-    p.frame_dt = 0.01, p.flux_interval = 0.01;
-    p.vtk_dt = 0.02, p.vtk_fluid_dt = 0.04;
-    p.bed_bin = 0.5e-3;
-    p.expected_tc = 0.5;
-    p.checkpoint_minutes = 0.0;
-    p.fixed_bed = 0.01;
-  } else if (p.preset == "reduced") {
-    // Case 1's u* (Shields 0.04) in a channel half as high: Re_tau = u* delta / nu = 210,
-    // bulk velocity from the log law (U+ ~ 16.2); first cell at y+ ~ 1. An R = 12.5 mm pile
-    // (N = 40,000 (12.5/25)^3): R = 10 mm dunes dissolve before their shape settles.
-    p.lx = 0.14, p.ly = 0.025, p.lz = 0.06;
-    p.nx = 56, p.ny = 48, p.nz = 48;
-    p.expansion_ratio = 0.0, p.first_cell = 5.0e-5;
-    p.u_bulk = 0.272, p.u_tau_guess = 0.0168;
-    p.grains = 5000, p.pile_radius = 0.0125, p.pile_x = 0.03;
-    // The single-phase flow transitions at t ~ 2.9-3.4 s from the perturbed log law (u* 0.013
-    // -> 0.017 m/s): a 3 s spin-up imposed a transitional field at theta ~ 0.028. 7 s ends
-    // after the overshoot, u* ~ 0.0172 m/s (theta 0.040); ~28 wall s per simulated s.
-    p.t_spinup = 7.0, p.t_pour = 0.25, p.t_end = 3.5;
-    // The developed field of this grid (written by `--set write_seed=...` after a 7 s
-    // spin-up from rest; command in data/flow_seeds/README.md): 0.5 s of flow after it
-    // instead of 7 s from rest.
-    p.spinup_seed = std::string(LESDEM_FLOW_SEED_DIR) + "/reduced.seed";
-    p.frame_dt = 0.05, p.flux_interval = 0.13;
-    p.vtk_dt = 0.5, p.vtk_fluid_dt = 2.5;
-    p.expected_tc = 1.5;
-    p.checkpoint_minutes = 5.0;
-    p.fixed_bed = 0.3;
-  } else if (p.preset == "paper-case1" || p.preset == "paper-case2") {
-    const bool c1 = p.preset == "paper-case1";
-    p.u_bulk = c1 ? 0.294 : 0.364;
-    p.u_tau_guess = c1 ? 0.0168 : 0.0202;
-    p.t_spinup = 10.0, p.t_pour = 0.4;
-    p.expected_tc = c1 ? 8.0 : 8.0;  // the paper gives ~8 s (case 1: 0.13 s = 0.016 t_c)
-    p.t_end = 3.0 * p.expected_tc;
-    p.fixed_bed = 4.0;
-  } else {
-    std::string names;
-    for (const auto& [n, dsc] : preset_list()) names += (names.empty() ? "" : ", ") + n;
-    throw ld::Error("--preset", p.preset, names);
-  }
-  p.full_spinup = p.t_spinup, p.full_pour = p.t_pour, p.full_tc = p.expected_tc;
-  auto D = [&](const char* k, double& v) { v = cl.get(k, v); };
-  auto I = [&](const char* k, int& v) { v = static_cast<int>(cl.get_int(k, v)); };
-  D("lx", p.lx), D("ly", p.ly), D("lz", p.lz), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz);
-  D("expansion_ratio", p.expansion_ratio), D("first_cell", p.first_cell), D("u_bulk", p.u_bulk);
-  D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
-  D("rolling", p.rolling), D("friction", p.friction), D("wall_friction", p.wall_friction), D("wall_rolling", p.wall_rolling);
-  D("pour_wall_friction", p.pour_wall_friction);
-  D("restitution", p.restitution), D("youngs", p.youngs);
-  D("d_spread", p.d_spread), D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
-  D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
-  D("flux_interval", p.flux_interval), D("vtk_dt", p.vtk_dt), D("vtk_fluid_dt", p.vtk_fluid_dt), D("bed_bin", p.bed_bin);
-  D("threshold", p.threshold), D("checkpoint_minutes", p.checkpoint_minutes), D("max_wall_minutes", p.max_wall_minutes);
-  D("expected_tc", p.expected_tc), D("fixed_bed", p.fixed_bed), D("fixed_bed_mass", p.fixed_bed_mass);
-  p.grains = cl.get_int("grains", p.grains);
-  p.seed = cl.get_int("seed", p.seed);
-  p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0) != 0;
-  p.spinup_from = cl.get_string("spinup_from", p.spinup_from);
-  p.spinup_seed = cl.get_string("spinup_seed", p.spinup_seed);
-  if (p.spinup_seed == "none") p.spinup_seed.clear();
-  p.write_seed = cl.get_string("write_seed", p.write_seed);
-  D("t_after_seed", p.t_after_seed);
-  p.equations = cl.get_string("equations", p.equations);
-  if (p.equations != "incompressible" && p.equations != "volume-averaged")
-    throw ld::Error("--set equations", p.equations, "incompressible, volume-averaged");
-  p.forces = cl.get_string("forces", p.forces);
-  if (p.forces != "paper" && p.forces != "paper+lift") throw ld::Error("--set forces", p.forces, "paper, paper+lift");
-  p.choice = ld::examples::CouplingChoices::read(cl, false);
-  if (p.choice.scene == "cfdem" && (p.forces != "paper" || p.equations != "incompressible"))
-    throw ld::Error("--set scene", p.choice.scene, "paper (cfdem takes forces=paper, equations=incompressible)");
-  if (p.forces == "paper+lift" && p.equations != "incompressible")
-    throw ld::Error("--set forces", p.forces, "paper with equations=volume-averaged (the lift is built for the single-phase scene)");
-  ld::require_positive("lx", p.lx), ld::require_positive("ly", p.ly), ld::require_positive("lz", p.lz);
-  ld::require_at_least("grains", p.grains, 1);
-  ld::require_positive("pile_radius", p.pile_radius);
-  ld::require_in_range("pile_x", p.pile_x, p.pile_radius, p.lx - p.pile_radius);
-  if (2 * p.pile_radius >= p.lz) throw ld::Error("pile_radius", ld::detail::to_text(p.pile_radius), "< lz / 2");
-  ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
-  ld::require_in_range("d_spread", p.d_spread, 0.0, 0.5, {true, false});
-  ld::require_non_negative("t_spinup", p.t_spinup), ld::require_non_negative("t_pour", p.t_pour);
-  ld::require_positive("t_after_seed", p.t_after_seed);
-  ld::require_non_negative("t_hold", p.t_hold);
-  if (std::isnan(p.pour_wall_friction)) throw ld::Error("pour_wall_friction", "nan", "< 0 (= wall_friction) or >= 0");
-  ld::require_positive("t_end", p.t_end), ld::require_positive("frame_dt", p.frame_dt);
-  ld::require_positive("vtk_dt", p.vtk_dt), ld::require_positive("vtk_fluid_dt", p.vtk_fluid_dt);
-  ld::require_positive("bed_bin", p.bed_bin), ld::require_positive("threshold", p.threshold);
-  ld::require_non_negative("checkpoint_minutes", p.checkpoint_minutes);
-  ld::require_non_negative("max_wall_minutes", p.max_wall_minutes);
-  ld::require_positive("expected_tc", p.expected_tc);
-  ld::require_non_negative("fixed_bed", p.fixed_bed);
-  ld::require_at_least("fixed_bed_mass", p.fixed_bed_mass, 1.0);
-  return p;
-}
 
 // ---- the parts of the scene ------------------------------------------------------------------
 Grid make_grid(const Params& p) {
@@ -279,21 +108,6 @@ void fill_pile(Grains& grains, const Params& p, bool quiet) {
 
 std::string fmt(double v, const char* f = "%.4g") { return bx::detail::num(v, f); }
 
-// A run resumes with the scene it ran with: the preset, the grains' x boundary, the fluid
-// equations and the forces (the scene's type is checked again when it loads).
-void check_resumable(const ld::io::CheckpointReader& rd, const Params& p) {
-  rd.expect_string("barchan/preset", p.preset);
-  auto same = [&](const char* key, const std::string& now, const std::string& then) {
-    if (now != then) throw ld::Error(key, now, "the value of the run being resumed (" + then + ", " + rd.path() + ")");
-  };
-  same("recirculate", p.recirculate ? "1" : "0", rd.get_int64("barchan/recirculate") != 0 ? "1" : "0");
-  same("--set equations", p.equations, rd.get_string("barchan/equations"));
-  same("--set forces", p.forces, rd.get_string("barchan/forces"));
-  // Runs written before the choices existed ran the paper scene's defaults.
-  same("coupling choices", p.choice.describe(),
-       rd.contains("barchan/coupling") ? rd.get_string("barchan/coupling") : ld::examples::CouplingChoices{}.describe());
-}
-
 // A run resumed into another directory takes its pile and (when it has one) its spin-up along.
 void copy_run_files(const fs::path& from, const fs::path& to, const fs::path& spinup) {
   if (from == to) return;
@@ -301,21 +115,6 @@ void copy_run_files(const fs::path& from, const fs::path& to, const fs::path& sp
     throw ld::Error("--resume " + from.string(), "no pile.bin", "the directory of a coupled lesdem-barchan run");
   if (fs::exists(spinup)) fs::copy_file(spinup, to / "spinup.bin", fs::copy_options::overwrite_existing);
   fs::copy_file(from / "pile.bin", to / "pile.bin", fs::copy_options::overwrite_existing);
-}
-
-// The parameters block of summary.json.
-ld::io::JsonObject parameters_json(const Params& p) {
-  ld::io::JsonObject j;
-  j.set("lx", p.lx).set("ly", p.ly).set("lz", p.lz).set("nx", p.nx).set("ny", p.ny).set("nz", p.nz);
-  j.set("expansion_ratio", p.expansion_ratio).set("first_cell", p.first_cell).set("u_bulk", p.u_bulk);
-  j.set("d", p.d).set("rho_p", p.rho_p).set("youngs", p.youngs).set("poisson", p.poisson);
-  j.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction);
-  j.set("pour_wall_friction", p.pour_wall_friction).set("rolling", p.rolling).set("wall_rolling", p.wall_rolling).set("dem_dt", p.dem_dt);
-  j.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
-  j.set("t_spinup", p.t_spinup).set("spinup_seed", p.spinup_seed).set("t_after_seed", p.t_after_seed).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
-  j.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
-  j.set("bed_bin", p.bed_bin).set("threshold", p.threshold).set("cfl", p.cfl).set("seed", p.seed);
-  return j;
 }
 
 // Steps `sim` through lesdem::run for `duration` s of its time with a progress line.
@@ -368,7 +167,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   std::optional<ld::io::CheckpointReader> state;
   if (resuming) {
     state.emplace(resume_dir / "state.bin");
-    check_resumable(*state, p);
+    bx::check_resumable(*state, p);
     sim.load(*state);
     rec.load(*state);
     spin.wall = rec.spinup_wall, spin.u_tau = rec.spinup_u_tau, spin.time = rec.spinup_time;
@@ -546,7 +345,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   o.dem_rebuilds = grains.rebuild_count(), o.dem_rebuild_seconds = grains.rebuild_seconds(), o.advice = advice;
   for (const auto& ph : sim.timers().phases()) o.timers.emplace_back(ph.name, ph.seconds);
   for (const auto& ph : sim.fluid().timers().phases()) o.timers.emplace_back("fluid_" + ph.name, ph.seconds);
-  const auto summary = bx::write_summary_and_report(p, parameters_json(p), rec, spin, o, out);
+  const auto summary = bx::write_summary_and_report(p, bx::parameters_json(p), rec, spin, o, out);
   ex::run_python_plot("lesdem-barchan", LESDEM_BARCHAN_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet) std::cout << summary.str() << "\n";
   return 0;
@@ -557,14 +356,14 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 int main(int argc, char** argv) {
   return ld::examples::example_main(
       argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
-      preset_list(),
+      bx::preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
       "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n"
       "  scene (paper | cfdem) min_void_fraction drag_response (parcel | held) added_mass (full | fluid) coulomb_limit (spring | total)\n",
       [](const ld::io::CommandLine& cl) {
-        const Params p = make_preset(cl);
+        const Params p = bx::make_preset(cl);
         cl.check_all_used();
         if (p.forces == "paper+lift") return run<BarchanLift>(cl, p);
         if (p.choice.scene == "cfdem") return run<BarchanCfdem>(cl, p);
