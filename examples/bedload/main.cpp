@@ -204,6 +204,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 
   // 3. Released: the flux and the bed stress, one frame every frame_dt.
   const double t0 = sim.fluid().time(), w_run = ld::wall_seconds();
+  // The largest share of the grains' volume the eps clamp removed in a frame (0: never clamped).
+  double clamped = 0.0;
+  const double grain_volume = static_cast<double>(n) * std::numbers::pi * p.d * p.d * p.d / 6.0;
   ld::io::CsvTable series({"t", "q", "q_star", "h_bed", "tau_bed", "theta_bed", "moving_fraction", "u_bulk", "lid_tau"});
   std::vector<double> qs, taus, movs;
   ld::ProgressReporter pr(std::cerr, 0.0, p.t_run, p.preset + " run", popt);
@@ -214,6 +217,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     series.add_row({t, f.q, bl::einstein_number(f.q, s, g0, p.d), f.h_bed, f.tau_bed, bl::shields_number(f.tau_bed, s, g0, p.d),
                     f.moving / static_cast<double>(n), sm.fluid().bulk_velocity(), sm.fluid().wall_shear_stress(ld::fluid::ChannelWall::top)});
     if (t >= p.t_skip) qs.push_back(f.q), taus.push_back(f.tau_bed), movs.push_back(f.moving / static_cast<double>(n));
+    clamped = std::max(clamped, sm.coupling().void_fraction().clamped_volume / grain_volume);
     pr.update(t, sm.steps(), "q* " + std::to_string(bl::einstein_number(f.q, s, g0, p.d)) + rebuilds(grains));
   }, t0));
   pr.finish(sim.fluid().time() - t0, sim.steps());
@@ -229,7 +233,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   j.set("scene", p.choice.scene.c_str()).set("void_fraction", p.choice.void_fraction.c_str());
   j.set("min_void_fraction", p.choice.min_void_fraction).set("drag_response", p.choice.drag_response.c_str());
   j.set("added_mass", p.choice.added_mass.c_str()).set("coulomb_limit", p.choice.coulomb_limit.c_str());
-  j.set("rolling", p.rolling).set("cfl", p.cfl).set("max_fluid_dt", p.max_fluid_dt);
+  j.set("rolling", p.rolling).set("cfl", p.cfl).set("max_fluid_dt", p.max_fluid_dt).set("clamped_solid_fraction_max", clamped);
   j.set("phi_bulk", phi_bulk).set("h_bed_initial", h0).set("grid", (std::to_string(p.nx) + "x" + std::to_string(p.ny) + "x" + std::to_string(p.nz)).c_str());
   j.set("tau_bed", tau).set("u_star_bed", std::sqrt(std::max(0.0, tau))).set("theta_bed", theta);
   j.set("theta_bed_stderr", bl::shields_number(st::block_standard_error(taus), s, g0, p.d));

@@ -126,3 +126,35 @@ TEST_CASE("interpolation is exact on linear fields and periodic in x and z", "[c
   CHECK(interpolate(g, one, cell_centre, Vec3(0.001, 0.0, 0.001)) == 1.0);
   CHECK(interpolate(g, one, u_face, Vec3(0.001, 0.0, 0.001)) == 0.0);
 }
+
+TEST_CASE("the grains' fluid parcels add up to the water their cells hold, clamped or not", "[coupling][voidfraction]") {
+  // Grains packed into a few thin wall cells (Centre: each grain wholly in its centre's cell)
+  // overfill them: eps is clamped at 0.1 there. Each grain's parcel, V_p sum_c w
+  // fluid_per_solid, must share out the water the cell has (eps V), not the clamp's 1/9 of
+  // every grain's volume, which in an overfilled cell is more water than there is.
+  const Grid g = small_grid();
+  std::vector<Vec3> x;
+  const double r = 2.5e-4;
+  for (int a = 0; a < 40; ++a)  // a layer of overlapping grains (accounting only) on the floor: ~10 per thin cell
+    for (int c = 0; c < 20; ++c) x.emplace_back(5e-4 * (a + 0.5), 1.2 * r, 5e-4 * (c + 0.5));
+  for (std::size_t i = 0; i < 200; ++i) x.emplace_back(2e-3 * (static_cast<double>(i % 10) + 0.5), 5e-3, 1.25e-3 * (static_cast<double>(i / 10 % 8) + 0.5));
+  GrainWeights w;
+  w.build(voidfraction::Centre{}, g, x.size(), [&](std::size_t i) { return x[i]; }, [&](std::size_t) { return r; });
+  VoidFractionField vf{.minimum = 0.1};
+  const double vp = 4.0 / 3.0 * M_PI * r * r * r;
+  vf.update(g, w, [&](std::size_t) { return vp; });
+  REQUIRE(vf.clamped_volume > 0.0);  // the floor cells are overfilled
+  std::vector<double> parcels(vf.eps.size(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (auto e = w.begin(i); e < w.end(i); ++e)
+      parcels[static_cast<std::size_t>(w.cell(e))] += vp * w.weight(e) * vf.fluid_per_solid[static_cast<std::size_t>(w.cell(e))];
+  int clamped = 0, open = 0;
+  for (std::size_t c = 0; c < vf.eps.size(); ++c) {
+    if (vf.solid[c] == 0.0) continue;
+    const double water = vf.eps[c] * cell_volume(g, static_cast<std::int64_t>(c));
+    (vf.eps[c] == vf.minimum ? clamped : open) += 1;
+    CHECK(parcels[c] == Approx(water).epsilon(1e-12));
+  }
+  CHECK(clamped > 0);
+  CHECK(open > 0);
+}

@@ -301,3 +301,19 @@ TEST_CASE("Results are bit-identical run to run for a given thread count", "[dem
   for (std::size_t k = 0; k < a.size(); ++k) diff = std::max(diff, std::abs(a[k] - c[k]));
   CHECK(diff < 1e-3);  // 1 vs 2 threads: same physics (round-off may grow in a chaotic flow)
 }
+
+TEST_CASE("A grain far outside an open axis is named as a blown-up step, not as a short periodic axis", "[dem][errors]") {
+  // Periodic x and z, open y: one grain 10 km above the others makes the capped cell grid
+  // coarsen until x has fewer than 3 cells; the error must say what happened.
+  dem::SystemConfig cfg;
+  cfg.domain.lo = Vec3::Zero();
+  cfg.domain.hi = Vec3(0.01, 0.01, 0.01);
+  cfg.domain.periodic = {true, false, true};
+  cfg.gravity = Vec3::Zero();
+  Hertz s(dem::contact::HertzMindlin{}, cfg);
+  for (int a = 0; a < 8; ++a)
+    for (int c = 0; c < 8; ++c) s.add_grain(Vec3(1.25e-3 * (a + 0.5), 1e-3, 1.25e-3 * (c + 0.5)), 2.5e-4, 2500.0);
+  s.step(5e-6);  // a sane bed builds its grid
+  s.add_grain(Vec3(5e-3, 1e4, 5e-3), 2.5e-4, 2500.0);
+  CHECK_THROWS_WITH(s.step(5e-6), Catch::Contains("grain positions along axis 1") && Catch::Contains("a grain left it"));
+}

@@ -130,13 +130,13 @@ class Coupler {
     parallel_for("lesdem::coupling::forces", 0, static_cast<std::ptrdiff_t>(n), [&](std::ptrdiff_t ii) {
       const auto i = static_cast<std::size_t>(ii);
       FluidSample s = sampler_.sample(fluid, pos(i));
-      double parcel = 0.0;  // fluid-to-grain volume ratio sum_c w eps / (1 - eps)
+      double parcel = 0.0;  // fluid-to-grain volume ratio sum_c w eps / (1 - eps) (clamped cells: their water only)
       if constexpr (need_eps) {
         double e = 0.0;
         for (auto q = weights_.begin(i); q < weights_.end(i); ++q) {
-          const double ec = eps_.eps[static_cast<std::size_t>(weights_.cell(q))];
-          e += weights_.weight(q) * ec;
-          parcel += weights_.weight(q) * ec / std::max(1.0 - ec, 1e-300);
+          const auto c = static_cast<std::size_t>(weights_.cell(q));
+          e += weights_.weight(q) * eps_.eps[c];
+          parcel += weights_.weight(q) * eps_.fluid_per_solid[c];
         }
         s.void_fraction = e;
       }

@@ -190,6 +190,16 @@ class NeighborList {
     }
     for (int d = 0; d < 3; ++d) {
       nc_[d] = std::max(1, static_cast<int>(std::floor(ext[d] / h)));
+      if (dom.periodic[d] && nc_[d] < 3 && h > cut) {
+        // The grid was coarsened because the grains spread far along an open axis: a grain
+        // has left the domain (a blown-up step), not a domain too short.
+        int e = 0;
+        for (int q = 1; q < 3; ++q) e = ext[q] > ext[e] ? q : e;
+        throw Error("dem: grain positions along axis " + std::to_string(e),
+                    "spread over " + lesdem::detail::to_text(ext[e]) + " m from " + lesdem::detail::to_text(lo[e]),
+                    "within the domain (length " + lesdem::detail::to_text(len[e]) +
+                        " m): a grain left it, i.e. a step was unstable (a smaller DEM step or fluid cfl, or a stabler coupling choice)");
+      }
       if (dom.periodic[d] && nc_[d] < 3)
         throw Error("dem.domain length along periodic axis " + std::to_string(d), lesdem::detail::to_text(len[d]),
                     ">= 3 x (2 r_max + skin) = " + lesdem::detail::to_text(3 * cut) + " m");
