@@ -16,10 +16,10 @@ function(lesdem_add_test_area name label)
 endfunction()
 
 lesdem_add_test_area(lesdem_tests_core core
-  core/test_error.cpp core/test_parallel.cpp core/test_progress.cpp core/test_io.cpp)
+  core/test_error.cpp core/test_parallel.cpp core/test_progress.cpp)
 
 # Every area listed must exist: a missing one is an error, never a silently smaller suite.
-foreach(area IN ITEMS grid fluid dem coupling analysis stability failtest barchan bedload tutorial)
+foreach(area IN ITEMS io grid fluid dem coupling stepper analysis stability failtest barchan bedload tutorial)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     message(FATAL_ERROR "lesdem tests: area '${area}' listed in tests/CMakeLists.txt has no ${area}/CMakeLists.txt")
   endif()

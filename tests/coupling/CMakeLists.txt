@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-lesdem_add_test_area(lesdem_tests_coupling coupling test_drag.cpp test_advisor.cpp test_voidfraction.cpp test_coupled.cpp test_watchdog.cpp)
+lesdem_add_test_area(lesdem_tests_coupling coupling test_drag.cpp test_advisor.cpp test_voidfraction.cpp test_coupled.cpp)
 
 if(TARGET lesdem-settling)
   add_test(NAME example.settling.smoke

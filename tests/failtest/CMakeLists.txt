@@ -15,6 +15,10 @@ lesdem_failtest(not_a_force "every entry must model FluidForce.*|not_a_fluid_for
 lesdem_failtest(drag_not_a_closure "Closure must model DragClosure")
 lesdem_failtest(bad_void_fraction "VoidFraction must model VoidFractionMethod")
 lesdem_failtest(coupling_without_grains "a coupling needs both a fluid and grains")
+lesdem_failtest(dem_not_a_contact_law "Contact must model ContactLaw")
+lesdem_failtest(dem_rolling_without_rotation "rolling resistance needs rotation::Free")
+lesdem_failtest(fluid_not_an_sgs "Sgs must model SubgridModel")
+lesdem_failtest(grid_not_a_stretching "Stretching must model GridStretching|must model GridStretching")
 # The control: the same kind of snippet, valid, compiles silently.
 add_test(NAME failtest.control_ok
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -I${_eigen_inc}

@@ -19,7 +19,7 @@ using Grid = grid::ChannelGrid<grid::UniformStretching>;
 using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantFlowRate>;
 using Grains = dem::System<dem::contact::HertzMindlin>;
 
-TEST_CASE("watchdog names a non-finite fluid value and its cell", "[coupling][watchdog]") {
+TEST_CASE("watchdog names a non-finite fluid value and its cell", "[stepper][watchdog]") {
   CoupledStepper<Fluid, NoGrains> sim([] { return Fluid(Grid(0.02, 0.01, 0.01, 8, 8, 8), {}); }, NoGrains{}, {},
                                       StepperConfig{.fluid_dt = 1e-3});
   sim.fluid().set_laminar(0.01);
@@ -31,7 +31,7 @@ TEST_CASE("watchdog names a non-finite fluid value and its cell", "[coupling][wa
 }
 
 TEST_CASE("watchdog stops a run whose fixed step exceeds the CFL limit, and the stop hook runs",
-          "[coupling][watchdog][stability]") {
+          "[stepper][watchdog][stability]") {
   CoupledStepper<Fluid, NoGrains> sim([] { return Fluid(Grid(0.02, 0.01, 0.01, 8, 8, 8), {}, {}, {.bulk_velocity = 1.0}); },
                                       NoGrains{}, {}, StepperConfig{.fluid_dt = 0.05});  // CFL ~ 20
   sim.fluid().set_laminar(1.0);
@@ -43,7 +43,7 @@ TEST_CASE("watchdog stops a run whose fixed step exceeds the CFL limit, and the 
   CHECK(r.reason.find("CFL") != std::string::npos);
 }
 
-TEST_CASE("watchdog names a non-finite grain by its global id", "[coupling][watchdog]") {
+TEST_CASE("watchdog names a non-finite grain by its global id", "[stepper][watchdog]") {
   dem::SystemConfig cfg;
   cfg.domain.hi = Vec3(0.01, 0.01, 0.01);
   cfg.domain.periodic = {true, false, true};
@@ -55,7 +55,7 @@ TEST_CASE("watchdog names a non-finite grain by its global id", "[coupling][watc
   CHECK_THROWS_WITH(w.check_grains(g, 0.0), Catch::Contains("grain id 1"));
 }
 
-TEST_CASE("every() calls an observer at the requested simulated-time interval", "[coupling][watchdog]") {
+TEST_CASE("every() calls an observer at the requested simulated-time interval", "[stepper][watchdog]") {
   CoupledStepper<Fluid, NoGrains> sim([] { return Fluid(Grid(0.02, 0.01, 0.01, 4, 8, 4), {}); }, NoGrains{}, {},
                                       StepperConfig{.fluid_dt = 1e-3});
   int calls = 0;
@@ -67,7 +67,7 @@ TEST_CASE("every() calls an observer at the requested simulated-time interval", 
 
 #include "lesdem/stepper/describe.hpp"
 
-TEST_CASE("describe prints the resolved policy types, grid and steps", "[coupling][describe]") {
+TEST_CASE("describe prints the resolved policy types, grid and steps", "[stepper][describe]") {
   CoupledStepper<Fluid, NoGrains> sim([] { return Fluid(Grid(0.02, 0.01, 0.01, 4, 8, 4), {}); }, NoGrains{}, {},
                                       StepperConfig{.fluid_dt = 1e-3});
   std::ostringstream os;

@@ -20,7 +20,7 @@ static std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-TEST_CASE("atomic write leaves either the old file or the complete new one", "[core][io]") {
+TEST_CASE("atomic write leaves either the old file or the complete new one", "[io]") {
   const fs::path dir = fs::temp_directory_path() / "lesdem_test_io";
   fs::remove_all(dir);
   const fs::path f = dir / "sub" / "a.txt";
@@ -40,7 +40,7 @@ TEST_CASE("atomic write leaves either the old file or the complete new one", "[c
   fs::remove_all(dir);
 }
 
-TEST_CASE("JSON and CSV writers produce parseable output", "[core][io]") {
+TEST_CASE("JSON and CSV writers produce parseable output", "[io]") {
   lesdem::io::JsonObject j;
   j.set("preset", "smoke").set("cells", 64).set("nan", std::nan(""));
   j.set("list", std::vector<double>{1.0, 2.5}).set("ok", true);
@@ -53,7 +53,7 @@ TEST_CASE("JSON and CSV writers produce parseable output", "[core][io]") {
   CHECK_THROWS_AS(t.add_row({1.0}), lesdem::Error);
 }
 
-TEST_CASE("command line parses the common options and rejects unknown keys", "[core][io]") {
+TEST_CASE("command line parses the common options and rejects unknown keys", "[io]") {
   const char* argv[] = {"prog", "--preset", "smoke", "--threads", "2", "--set", "dt=1e-4",
                         "--set", "name=abc", "--quiet"};
   lesdem::io::CommandLine cl(10, argv, "default", "out");
@@ -71,7 +71,7 @@ TEST_CASE("command line parses the common options and rejects unknown keys", "[c
   CHECK_THROWS_AS(lesdem::io::CommandLine(2, bad2, "a", "b"), lesdem::Error);
 }
 
-TEST_CASE("command line integers are parsed whole and range-checked before narrowing", "[core][io]") {
+TEST_CASE("command line integers are parsed whole and range-checked before narrowing", "[io]") {
   const char* argv[] = {"prog", "--set", "grains=-5", "--set", "big=99999999999", "--set", "n=+12", "--set", "frac=3.5",
                         "--set", "trail=12x", "--set", "d=nan", "--set", "dt=0", "--set", "t=inf", "--set", "v=-2.5"};
   lesdem::io::CommandLine cl(19, argv, "default", "out");
