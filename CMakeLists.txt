@@ -60,6 +60,7 @@ endif()
 
 # Header-alone check: `all_verify_interface_header_sets` compiles every header of the file set
 # in its own translation unit (a missing #include fails there). Off by default; .ci/run uses it.
+option(LESDEM_FUZZ "Build the libFuzzer harnesses of the readers (bench/fuzz; clang)" OFF)
 option(LESDEM_VERIFY_HEADERS "Add all_verify_interface_header_sets (each header compiled alone)" OFF)
 if(LESDEM_VERIFY_HEADERS)
   set_property(TARGET lesdem PROPERTY VERIFY_INTERFACE_HEADER_SETS ON)
@@ -96,6 +97,10 @@ endif()
 if(LESDEM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(LESDEM_FUZZ)
+  add_subdirectory(bench/fuzz)
 endif()
 
 if(LESDEM_BUILD_DOCS)

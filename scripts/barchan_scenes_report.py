@@ -6,7 +6,8 @@ the seed) say whether a scene moves the dune beyond the realisations' spread.
 
     /usr/bin/python3 scripts/barchan_scenes_report.py RUNS OUT_DIR
 
-writes OUT_DIR/scenes.{csv,json} and prints the table.
+writes OUT_DIR/scenes.{csv,json}, prints the table and, with matplotlib, plots C against the
+measured Shields number per scene beside the paper's case 1 (OUT_DIR/celerity_vs_shields.png).
 """
 import csv
 import glob
@@ -69,6 +70,27 @@ def main(runs, out_dir):
     for r in rows:
         if r["scene"] != "paper":
             print("%s %s seed %d: C / paired paper C = %.3f" % (r["series"], r["scene"], r["seed"], r["celerity_over_paired_paper"]))
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("barchan_scenes_report: matplotlib not found, PNG skipped")
+        return
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for k, scene in enumerate(sorted({r["scene"] for r in rows})):
+        pts = [r for r in rows if r["scene"] == scene]
+        ax.plot([r["shields_measured"] for r in pts], [r["celerity"] for r in pts], "os"[k % 2], ms=6, alpha=0.8,
+                label="reduced pile, scene " + scene + " (each realisation)")
+    # The paper's case 1: theta 0.040 and C ~ 5.6 mm/s (L ~ 45 mm over t_c ~ 8.1 s), a 40,000-grain pile.
+    ax.plot([0.040], [5.6], "r*", ms=14, label="the paper's case 1 (implied, 40,000 grains)")
+    ax.set_xlabel("Shields number measured during the coupled run")
+    ax.set_ylabel("celerity C (mm/s)")
+    ax.set_title("dune celerity against the Shields number")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "celerity_vs_shields.png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -39,7 +39,8 @@ inline std::vector<std::vector<double>> read_numeric_table(const std::filesystem
 }
 
 /// The DNS profile in `dir` whose Re_tau is nearest `re_tau` (MKM 180/395/590, LM 550);
-/// an empty ChannelDns (file "") when its files are missing or inconsistent.
+/// an empty ChannelDns (file "") when its files are missing, inconsistent or have rows with
+/// fewer columns than are read.
 inline ChannelDns load_channel_dns(const std::filesystem::path& dir, double re_tau) {
   struct C { double re; const char* mean; const char* fluc; };
   const C cases[] = {{178.12, "chan180.means", "chan180.reystress"},
@@ -54,6 +55,10 @@ inline ChannelDns load_channel_dns(const std::filesystem::path& dir, double re_t
   d.re_tau = best->re;
   const auto m = read_numeric_table(dir / best->mean), f = read_numeric_table(dir / best->fluc);
   if (m.empty() || f.size() != m.size()) return ChannelDns{};
+  // Columns read below: y+ and U+ (1, 2) of the means, the four stresses (2-5) of the
+  // fluctuations; a shorter row makes the file malformed, not a read past the row's end.
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (m[i].size() < 3 || f[i].size() < 6) return ChannelDns{};
   for (std::size_t i = 0; i < m.size(); ++i) {
     d.yp.push_back(m[i][1]);
     d.up.push_back(m[i][2]);

@@ -7,9 +7,11 @@
 #include <sstream>
 
 #include "lesdem/io/atomic_file.hpp"
+#include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/command_line.hpp"
 #include "lesdem/io/csv.hpp"
 #include "lesdem/io/json.hpp"
+#include "channel_dns.hpp"
 
 namespace fs = std::filesystem;
 
@@ -100,4 +102,44 @@ TEST_CASE("command line integers are parsed whole and range-checked before narro
   CHECK_THROWS_WITH(cl.get("frac", 0.5, 0.0, 1.0, {false, true}), Catch::Contains("invalid frac = 3.5 (accepted: (0, 1])"));
   CHECK(cl.get("frac", 0.5, 0.0, 4.0) == 3.5);
   CHECK_NOTHROW(cl.check_all_used());
+}
+
+TEST_CASE("the DNS profile reader refuses rows with fewer columns than it reads (a fuzzing find)", "[io][fuzz]") {
+  // libFuzzer (scripts/fuzz) found a heap read past a row's end: a means file whose rows had
+  // fewer than 3 numbers. Now such files give an empty profile, as missing ones do.
+  const auto dir = std::filesystem::temp_directory_path() / "lesdem_test_dns_short_rows";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "chan180.means") << "# y y+ U+\n0 0\n1 1\n";
+  std::ofstream(dir / "chan180.reystress") << "0 0 0 0 0 0\n1 1 1 1 1 1\n";
+  CHECK(lesdem::examples::load_channel_dns(dir, 180.0).file.empty());
+  std::ofstream(dir / "chan180.means") << "0 0 0\n1 1 1\n";
+  std::ofstream(dir / "chan180.reystress") << "0 0 0\n1 1 1\n";
+  CHECK(lesdem::examples::load_channel_dns(dir, 180.0).file.empty());
+  std::ofstream(dir / "chan180.reystress") << "0 0 0 0 0 0\n1 0.5 1 2 3 4\n";
+  const auto ok = lesdem::examples::load_channel_dns(dir, 180.0);
+  REQUIRE(ok.uv.size() == 2);
+  CHECK(ok.uv[1] == 4.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a checkpoint whose record count overflows its byte size is refused, not allocated", "[io][fuzz]") {
+  // A sealed file (valid checksum) with one double[] record of count 2^61 + 1 and 8 payload
+  // bytes: count * 8 wraps to 8, so a multiply check would pass and get_vector would ask for
+  // 2^61 doubles.
+  std::vector<unsigned char> b;
+  auto put = [&](const void* p, std::size_t n) { b.insert(b.end(), static_cast<const unsigned char*>(p), static_cast<const unsigned char*>(p) + n); };
+  const std::uint32_t version = 2, order = 0x01020304, name_len = 1;
+  const std::uint64_t records = 1, count = (std::uint64_t{1} << 61) + 1, bytes = 8;
+  put("LESDEMCK", 8), put(&version, 4), put(&order, 4), put(&records, 8);
+  put(&name_len, 4), put("x", 1);
+  const unsigned char type_and_pad[8] = {1, 0, 0, 0, 0, 0, 0, 0};
+  put(type_and_pad, 8), put(&count, 8), put(&bytes, 8);
+  const double payload = 1.0;
+  put(&payload, 8);
+  const std::uint64_t sum = lesdem::io::detail::fnv1a64(b.data(), b.size());
+  put("LESDEMCE", 8), put(&sum, 8);
+  const auto path = std::filesystem::temp_directory_path() / "lesdem_test_forged_count.bin";
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  CHECK_THROWS_WITH(lesdem::io::CheckpointReader(path), Catch::Contains("inconsistent size"));
+  std::filesystem::remove(path);
 }

@@ -392,7 +392,8 @@ class CheckpointReader {
       e.bytes = load<std::uint64_t>(at);
       at += 8;
       const std::size_t es = element_size(e.type);
-      if (es == 0 || e.count * es != e.bytes || (e.type >= CheckpointType::scalar_float64 && e.count != 1))
+      // bytes / es, not count * es: a forged count of 2^61 + 1 doubles wraps to 8 bytes.
+      if (es == 0 || e.bytes % es != 0 || e.bytes / es != e.count || (e.type >= CheckpointType::scalar_float64 && e.count != 1))
         fail("is malformed (record '" + e.name + "' has an unknown type or inconsistent size)",
              "a well-formed checkpoint");
       need(static_cast<std::size_t>(e.bytes), "record '" + e.name + "' payload");
