@@ -109,11 +109,16 @@ def main(runs, out_dir):
     bx.errorbar([r["theta_c_eff"] for r in srt], ys, xerr=[r["theta_c_eff_stderr"] for r in srt], fmt="o", capsize=3)
     bx.set_yticks(ys)
     bx.set_yticklabels(["%s, u_b %.2f" % (LABELS.get(r["variant"], r["variant"]), r["u_bulk"]) for r in srt], fontsize=7)
-    for u, b in base.items():
-        bx.axvspan(b["theta_c_eff"] - b["theta_c_eff_stderr"], b["theta_c_eff"] + b["theta_c_eff_stderr"], color="0.85")
+    for u, b in sorted(base.items()):
+        kw = {"color": "0.85"} if u == min(base) else {"color": "0.6", "fill": False, "hatch": "//", "lw": 0}
+        bx.axvspan(b["theta_c_eff"] - b["theta_c_eff_stderr"], b["theta_c_eff"] + b["theta_c_eff_stderr"],
+                   label="base run +- its error, u_b %.2f" % u, **kw)
     bx.axvline(0.040, color="r", ls="--", lw=1, label="the paper's case 1: theta = 0.040")
+    if base:
+        b0 = base[min(base)]["theta_c_eff"]
+        bx.axvline(0.75 * b0, color="b", ls=":", lw=1.2, label="25 % lower threshold: ~ what a 4x celerity needs")
     bx.set_xlabel("effective threshold theta - (q* / 2.47)^(2/3)")
-    bx.legend(fontsize=7)
+    bx.legend(fontsize=6, loc="lower left", framealpha=0.9)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "variants.png"), dpi=110)
 
