@@ -38,6 +38,12 @@ double resident_bytes() {
 
 TEST_CASE("1e5 coupled sub-steps of a driven bed: the resident set stops growing after the first rebuilds",
           "[stability][memory]") {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan keeps freed blocks in its quarantine (up to 256 MiB): the resident set grows by
+  // design there, and the run is 10x slower. Measured in the release build only.
+  WARN("AddressSanitizer build: the resident-set check is skipped");
+  return;
+#endif
   using Grid = grid::ChannelGrid<grid::UniformStretching>;
   using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
   using Grains = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
