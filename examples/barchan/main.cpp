@@ -361,7 +361,8 @@ int main(int argc, char** argv) {
       "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n"
-      "  scene (paper | cfdem) min_void_fraction drag_response (parcel | held) added_mass (full | fluid) coulomb_limit (spring | total)\n",
+      "  scene (paper | cfdem) min_void_fraction drag_response (parcel | held) added_mass (full | fluid)\n"
+      "  drag_velocity (interpolated | cells) coulomb_limit (spring | total)\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = bx::make_preset(cl);
         cl.check_all_used();

@@ -232,7 +232,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   j.set("preset", p.preset.c_str()).set("forces", p.forces.c_str()).set("grains", n).set("u_bulk", p.u_bulk).set("galileo", galileo);
   j.set("scene", p.choice.scene.c_str()).set("void_fraction", p.choice.void_fraction.c_str());
   j.set("min_void_fraction", p.choice.min_void_fraction).set("drag_response", p.choice.drag_response.c_str());
-  j.set("added_mass", p.choice.added_mass.c_str()).set("coulomb_limit", p.choice.coulomb_limit.c_str());
+  j.set("drag_velocity", p.choice.drag_velocity.c_str()).set("added_mass", p.choice.added_mass.c_str()).set("coulomb_limit", p.choice.coulomb_limit.c_str());
   j.set("rolling", p.rolling).set("cfl", p.cfl).set("max_fluid_dt", p.max_fluid_dt).set("clamped_solid_fraction_max", clamped);
   j.set("phi_bulk", phi_bulk).set("h_bed_initial", h0).set("grid", (std::to_string(p.nx) + "x" + std::to_string(p.ny) + "x" + std::to_string(p.nz)).c_str());
   j.set("tau_bed", tau).set("u_star_bed", std::sqrt(std::max(0.0, tau))).set("theta_bed", theta);
@@ -261,7 +261,8 @@ int main(int argc, char** argv) {
       "  --set keys: u_bulk, lx, ly, lz, nx, ny, nz, first_cell, u_tau_guess, cw, cfl, max_fluid_dt, rolling, friction,\n"
       "    restitution, youngs, dem_dt, bed_depth, pour_packing, t_pour, t_hold, t_run, t_skip, frame_dt, seed,\n"
       "    forces (paper | paper+lift), scene (paper | cfdem), void_fraction (kernel | centre | divided),\n"
-      "    min_void_fraction, drag_response (parcel | held), added_mass (full | fluid), coulomb_limit (spring | total)\n",
+      "    min_void_fraction, drag_response (parcel | held), drag_velocity (interpolated | cells), added_mass (full | fluid),\n"
+      "    coulomb_limit (spring | total)\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();

@@ -7,7 +7,7 @@
 //                                  the rolling resistance, which the barchan's pile needs to pour)
 //   void_fraction = kernel | centre | divided   (bedload: the method; barchan: by scene)
 //   min_void_fraction, drag_response = parcel | held, added_mass = full | fluid,
-//   coulomb_limit = spring | total
+//   drag_velocity = interpolated | cells, coulomb_limit = spring | total
 // Each key overrides what its scene sets. The choices are runtime parameters of the scene's
 // policies except the void-fraction method, which is a type (the examples instantiate one
 // scene per method they offer).
@@ -28,6 +28,7 @@ struct CouplingChoices {
   double min_void_fraction = 0.3;        ///< eps clamp, (0, 1)
   std::string drag_response = "parcel";  ///< parcel | held (coupling::DragResponse)
   std::string added_mass = "full";       ///< full | fluid (AddedMass::grain_acceleration)
+  std::string drag_velocity = "interpolated";  ///< interpolated | cells (coupling::DragVelocity)
   std::string coulomb_limit = "spring";  ///< spring | total (dem::contact::CoulombLimit)
 
   /// CFDEMcoupling's defaults (presets::cfdem_coupling).
@@ -55,6 +56,7 @@ struct CouplingChoices {
     require_in_range("min_void_fraction", c.min_void_fraction, 0.0, 1.0, {false, false});
     one_of("drag_response", c.drag_response, "parcel", "held");
     one_of("added_mass", c.added_mass, "full", "fluid");
+    one_of("drag_velocity", c.drag_velocity, "interpolated", "cells");
     one_of("coulomb_limit", c.coulomb_limit, "spring", "total");
     return c;
   }
@@ -65,6 +67,7 @@ struct CouplingChoices {
     Policy c;
     c.min_void_fraction = min_void_fraction;
     c.drag_response = drag_response == "held" ? coupling::DragResponse::held : coupling::DragResponse::parcel;
+    c.drag_velocity = drag_velocity == "cells" ? coupling::DragVelocity::cells : coupling::DragVelocity::interpolated;
     using Forces = typename Policy::forces_type;
     if constexpr (Forces::template has<coupling::force::AddedMass>)
       c.forces.template get<coupling::force::AddedMass>().grain_acceleration = added_mass == "full";
@@ -77,7 +80,7 @@ struct CouplingChoices {
   /// A one-line description for summaries and reports.
   std::string describe() const {
     return "scene " + scene + ", void fraction " + void_fraction + " (min " + lesdem::detail::to_text(min_void_fraction) +
-           "), drag response " + drag_response + ", added mass " + added_mass + ", Coulomb limit " + coulomb_limit;
+           "), drag response " + drag_response + ", drag velocity " + drag_velocity + ", added mass " + added_mass + ", Coulomb limit " + coulomb_limit;
   }
 };
 

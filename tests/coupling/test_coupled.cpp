@@ -593,3 +593,35 @@ TEST_CASE("added mass without its grain-acceleration part (CFDEM's virtual mass)
   const double v = -sim.grains().particles().get<dem::field::Velocity>(0)[1];
   CHECK(v == Approx(vt * (1 - std::exp(-t / tau))).epsilon(2e-3));
 }
+
+TEST_CASE("drag velocity from the cells: a grain sees its void-fraction cells' centre velocities, not the interpolated one",
+          "[coupling][drag_velocity]") {
+  // u = y (1/s) on every u-face: trilinear interpolation gives the grain's own height, the
+  // Centre cell gives the height of its cell's centre, a Divided grain the mean over its
+  // 29 points' cells (between the two).
+  using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>>;
+  auto fluid = still_fluid(0.02, 0.04, 0.02, 8, 16, 8);
+  const auto& g = fluid.grid();
+  for (int k = -1; k <= g.nz(); ++k)
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = -1; i <= g.nx(); ++i) fluid.u()(i, j, k) = g.yc(j);
+  Grains gr = box_grains(0.02, 0.04, 0.02, Vec3::Zero());
+  const double y = 0.0124;  // in cell j = 4 (0.010-0.0125 m), near its top: its centre is at 0.01125
+  gr.add_grain(Vec3(0.0101, y, 0.0101), 2.5e-4, 2500.0);
+  auto target = [&](auto policy) {
+    cp::Coupler<decltype(policy), StillFluid, Grains> c(policy, fluid, gr);
+    c.begin(fluid, gr, 1e-3, 1e-4);
+    return c.external().drag_velocity(0).x();
+  };
+  cp::TwoWay<cp::voidfraction::Centre, F> centre;
+  CHECK(target(centre) == Approx(y).epsilon(1e-12));  // interpolated: the grain's height
+  centre.drag_velocity = cp::DragVelocity::cells;
+  CHECK(target(centre) == Approx(g.yc(4)).epsilon(1e-12));  // its cell's centre
+  cp::TwoWay<cp::voidfraction::Divided, F> divided;
+  divided.drag_velocity = cp::DragVelocity::cells;
+  const double ud = target(divided);
+  CHECK(ud > g.yc(4));  // some of its points lie in the cell above
+  CHECK(ud < y);
+  centre.drag_velocity = static_cast<cp::DragVelocity>(5);
+  CHECK_THROWS_WITH(target(centre), Catch::Contains("coupling.drag_velocity = 5"));
+}

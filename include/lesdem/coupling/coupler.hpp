@@ -84,6 +84,11 @@ class Coupler {
     if (policy.drag_response != DragResponse::parcel && policy.drag_response != DragResponse::held)
       throw Error("coupling.drag_response", std::to_string(static_cast<int>(policy.drag_response)), "parcel (0), held (1)");
     parcel_response_ = policy.drag_response == DragResponse::parcel;
+    if (policy.drag_velocity != DragVelocity::interpolated && policy.drag_velocity != DragVelocity::cells)
+      throw Error("coupling.drag_velocity", std::to_string(static_cast<int>(policy.drag_velocity)), "interpolated (0), cells (1)");
+    if (policy.drag_velocity == DragVelocity::cells && !need_eps)
+      throw Error("coupling.drag_velocity", "cells", "interpolated (a scene without void-fraction weights)");
+    cell_velocity_ = policy.drag_velocity == DragVelocity::cells;
     // Every parameter of the scene's coupling policies is checked here, once.
     if constexpr (requires { policy.void_fraction.validated(); }) policy_.void_fraction = policy.void_fraction.validated();
     policy_.forces = policy.forces.validated();
@@ -139,6 +144,11 @@ class Coupler {
           parcel += weights_.weight(q) * eps_.fluid_per_solid[c];
         }
         s.void_fraction = e;
+        if (cell_velocity_) {  // the weights' cells' centre velocities (DragVelocity::cells)
+          Vec3 u = Vec3::Zero();
+          for (auto q = weights_.begin(i); q < weights_.end(i); ++q) u += weights_.weight(q) * cell_centre_velocity(fluid, weights_.cell(q));
+          s.velocity = u;
+        }
       }
       const Vec3 vi(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
       const GrainSample gs{vi, 2.0 * r[i], m[i]};
@@ -284,6 +294,17 @@ class Coupler {
     Vec3 impulse;
   };
 
+  // The velocity at the centre of coupling cell c (CellIndex numbering: c = i + nx (j + ny k)),
+  // the mean of its two faces in each direction.
+  Vec3 cell_centre_velocity(const Fluid& fluid, std::int64_t c) const {
+    const int nx = grid_.nx(), ny = grid_.ny();
+    const int i = static_cast<int>(c % nx), j = static_cast<int>((c / nx) % ny), k = static_cast<int>(c / (static_cast<std::int64_t>(nx) * ny));
+    const auto& u = fluid.u();
+    const auto& v = fluid.v();
+    const auto& w = fluid.w();
+    return {0.5 * (u(i, j, k) + u(i + 1, j, k)), 0.5 * (v(i, j, k) + v(i, j + 1, k)), 0.5 * (w(i, j, k) + w(i, j, k + 1))};
+  }
+
   // Cell momentum -> face accelerations. x and z: half to each face of the cell (uniform,
   // periodic); y: half to each interior face, all of it to the interior face for the wall
   // cells (a wall face cannot move), so the faces receive exactly the cells' total.
@@ -333,6 +354,7 @@ class Coupler {
   FaceSource source_;
   double interval_ = 0, last_dt_ = 0, eps_interval_ = 0;
   bool parcel_response_ = true;  // DragResponse::parcel
+  bool cell_velocity_ = false;    // DragVelocity::cells
 };
 
 }  // namespace lesdem::coupling

@@ -12,6 +12,17 @@ namespace lesdem::coupling {
 
 struct coupling_tag {};
 
+/// Where a grain's fluid velocity (the drag's and the lift's) is read.
+enum class DragVelocity {
+  /// Interpolated at the grain's centre (trilinear on the staggered faces; the default).
+  interpolated,
+  /// The cell-centre velocities of the grain's void-fraction cells, averaged with its
+  /// weights: the transpose of how its reaction is spread, so a grain never drags against
+  /// water its cells do not hold. With Centre it is the velocity of the cell holding the
+  /// centre, as CFDEMcoupling with interpolation off.
+  cells,
+};
+
 /// What fluid velocity a grain's implicit drag relaxes towards during a coupling interval.
 enum class DragResponse {
   /// The grain drags against its own fluid parcel (rho_f V_p sum_c w eps / (1 - eps)),
@@ -51,6 +62,7 @@ struct CouplingPolicy {
   ForceList forces{};            ///< the forces and their parameters
   double min_void_fraction = 0.3;  ///< clamp of eps, accepted (0, 1)
   DragResponse drag_response = DragResponse::parcel;  ///< see DragResponse
+  DragVelocity drag_velocity = DragVelocity::interpolated;  ///< see DragVelocity
 };
 
 /// The fluid drives the grains; nothing goes back.
