@@ -195,7 +195,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   {
     ld::ProgressReporter pr(std::cerr, 0.0, p.t_hold, p.preset + " hold", popt);
     ld::run(sim, t_hold0 + p.t_hold, no_stop, [&](Sim& s) {
-      pr.update(s.time() - t_hold0, s.steps(), "bed held, u_b " + std::to_string(s.fluid().bulk_velocity()) + rebuilds(grains));
+      pr.update(s.time() - t_hold0, s.steps(),
+                "bed held, u_b " + std::to_string(s.fluid().bulk_velocity()) + ", max |u| " + std::to_string(s.fluid().max_velocity()) +
+                    ", max grain speed " + std::to_string(grains.max_speed()) + rebuilds(grains));
     });
     pr.finish(sim.fluid().time() - t_hold0, sim.steps());
   }

@@ -323,7 +323,8 @@ class ChannelFlow {
         if constexpr (implicit_y) {  // p += phi
           double* P = p_.data();
           const double* F = phi_.data();
-          for (std::size_t c = 0; c < p_.size(); ++c) P[c] += F[c];
+          parallel_for("lesdem::fluid::p_plus_phi", 0, static_cast<std::ptrdiff_t>(p_.size()),
+                       [&](std::ptrdiff_t c) { P[c] += F[c]; });
         }
       }
       if constexpr (!volume_averaged && Forcing::holds_flow_rate) shift_total += shift_to_target_flow_rate();
