@@ -16,7 +16,7 @@ import os
 import statistics
 import sys
 
-KEYS = [("celerity", "C (mm/s)", 1e3), ("t_c", "t_c (s)", 1.0), ("L_eq_over_Ldrag", "L_eq / L_drag", 1.0),
+KEYS = [("theta_imposed", "theta imposed", 1.0), ("celerity", "C (mm/s)", 1e3), ("t_c", "t_c (s)", 1.0), ("L_eq_over_Ldrag", "L_eq / L_drag", 1.0),
         ("W_eq_over_Ldrag", "W_eq / L_drag", 1.0), ("Lh_eq_over_Ldrag", "L_h,eq / L_drag", 1.0),
         ("t_horns_over_tc", "horns first (t / t_c)", 1.0), ("shields_measured", "theta", 1.0),
         ("grains_final", "grains left", 1.0), ("seconds_per_simulated_second", "wall s per simulated s", 1.0)]
@@ -36,6 +36,9 @@ def main(runs, out_dir):
              "t_after_seed": s["parameters"].get("t_after_seed"), "u_bulk": s["parameters"].get("u_bulk")}
         for k, _, scale in KEYS:
             r[k] = num(s.get(k)) * scale
+        # The Shields number of the flow imposed on the pile (the spin-up's u*), the paper's theta.
+        pr = s["parameters"]
+        r["theta_imposed"] = num(s.get("u_tau_spinup")) ** 2 / ((pr.get("rho_p", 2500.0) / 1000.0 - 1.0) * 9.81 * pr.get("d", 5e-4))
         rows.append(r)
     if not rows:
         sys.exit("barchan_scenes_report: no runs under " + runs)
@@ -81,11 +84,15 @@ def main(runs, out_dir):
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for k, scene in enumerate(sorted({r["scene"] for r in rows})):
         pts = [r for r in rows if r["scene"] == scene]
-        ax.plot([r["shields_measured"] for r in pts], [r["celerity"] for r in pts], "os"[k % 2], ms=6, alpha=0.8,
+        ax.plot([r["theta_imposed"] for r in pts], [r["celerity"] for r in pts], "os"[k % 2], ms=6, alpha=0.8,
                 label="reduced pile, scene " + scene + " (each realisation)")
     # The paper's case 1: theta 0.040 and C ~ 5.6 mm/s (L ~ 45 mm over t_c ~ 8.1 s), a 40,000-grain pile.
     ax.plot([0.040], [5.6], "r*", ms=14, label="the paper's case 1 (implied, 40,000 grains)")
-    ax.set_xlabel("Shields number measured during the coupled run")
+    # This model's paper-size pile (40,000 grains, coarse grid, one run to 11.2 s:
+    # docs/barchan-experiments.md): the same size as the paper's dune, 4 x slower.
+    ax.plot([0.040], [1.43], "kD", ms=7, label="this model, paper-size pile (coarse grid, one run)")
+    ax.set_yscale("log")
+    ax.set_xlabel("Shields number of the flow imposed on the pile (spin-up u*)")
     ax.set_ylabel("celerity C (mm/s)")
     ax.set_title("dune celerity against the Shields number")
     ax.legend(fontsize=7)
