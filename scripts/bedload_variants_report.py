@@ -29,6 +29,8 @@ LABELS = {
     "rolling0": "no rolling resistance",
     "addedfluid": "added mass: fluid part only",
     "coulombtotal": "strict Coulomb limit",
+    "base2021": "base, another realisation (seed 2021)",
+    "base2022": "base, another realisation (seed 2022)",
 }
 
 
