@@ -16,6 +16,9 @@ import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_lib  # noqa: E402
+
 KEYS = [("theta_imposed", "theta imposed", 1.0), ("celerity", "C (mm/s)", 1e3), ("t_c", "t_c (s)", 1.0), ("L_eq_over_Ldrag", "L_eq / L_drag", 1.0),
         ("W_eq_over_Ldrag", "W_eq / L_drag", 1.0), ("Lh_eq_over_Ldrag", "L_h,eq / L_drag", 1.0),
         ("t_horns_over_tc", "horns first (t / t_c)", 1.0), ("shields_measured", "theta", 1.0),
@@ -74,13 +77,9 @@ def main(runs, out_dir):
         if r["scene"] != "paper":
             print("%s %s seed %d: C / paired paper C = %.3f" % (r["series"], r["scene"], r["seed"], r["celerity_over_paired_paper"]))
 
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("barchan_scenes_report: matplotlib not found, PNG skipped")
+    if not plot_lib.have_matplotlib("the celerity figure"):
         return
+    import matplotlib.pyplot as plt  # the Agg backend: set by have_matplotlib
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for k, scene in enumerate(sorted({r["scene"] for r in rows})):
         pts = [r for r in rows if r["scene"] == scene]

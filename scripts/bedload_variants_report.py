@@ -17,6 +17,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_lib  # noqa: E402
+
 A_LAW, THETA_C_LAW = 2.47, 0.046  # the base series' fit, docs/validation-bedload.md
 
 LABELS = {
@@ -85,13 +88,9 @@ def main(runs, out_dir):
               % (r["variant"], r["u_bulk"], r["theta_bed"], r["theta_bed_stderr"], r["q_star"], r["q_star_stderr"],
                  r["theta_c_eff"], r["theta_c_eff_stderr"], r["theta_c_shift"], r["theta_c_shift_stderr"],
                  r["q_star_over_base_run"], r["verdict"]))
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("bedload_variants_report: matplotlib not found, PNG skipped")
+    if not plot_lib.have_matplotlib("the variants figure"):
         return
+    import matplotlib.pyplot as plt  # the Agg backend: set by have_matplotlib
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.8))
     th = [0.046 + 0.0005 * k for k in range(1, 101)]
     ax.plot(th, [A_LAW * (t - THETA_C_LAW) ** 1.5 for t in th], "k-", lw=1, label="base law 2.47 (theta - 0.046)^1.5")

@@ -56,7 +56,4 @@ for f in fluid.bin bed_final.vti dune.csv; do
     exit 1
   fi
 done
-# No temporary file of an atomic write is left behind as if it were a result.
-leftover=$(find "$run" -name '*.tmp*' | head -n 3)
-if [ -n "$leftover" ]; then echo "temporary files left: $leftover"; fi
 echo "killed $killed times with SIGKILL, resumed each time: bit-identical to the uninterrupted run"

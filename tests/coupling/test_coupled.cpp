@@ -72,6 +72,14 @@ double grain_momentum(const Grains& gr, int comp) {
     s += gr.particles().get<dem::field::Mass>(i) * gr.particles().get<dem::field::Velocity>(i)[comp];
   return s;
 }
+// The stiff two-way cases' cloud: 512 grains of 0.48 mm filling two rows of 2 mm cells
+// (x, z in [0, 4 mm], y in [6, 10] mm), all moving at 0.01 m/s along x.
+void add_dense_cloud(Grains& g) {
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b)
+      for (int c = 0; c < 8; ++c)
+        g.add_grain(Vec3(2.5e-4 + 5e-4 * a, 0.006 + 2.5e-4 + 5e-4 * b, 2.5e-4 + 5e-4 * c), 2.4e-4, 2500.0, Vec3(0.01, 0.0, 0.0));
+}
 }  // namespace
 
 using SettlingForces = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient>;
@@ -137,11 +145,7 @@ TEST_CASE("stiff two-way drag in a dense cloud relaxes without overshoot and con
   // exchange would amplify the slip by |1 - (1 - e^-6)(1 + 2.2)| = 2.2 per step.
   Scene sim([] { return still_fluid(0.004, 0.016, 0.004, 2, 8, 2); }, box_grains(0.004, 0.016, 0.004, Vec3::Zero()), {},
             StepperConfig{.dem_dt = 5e-3, .fluid_dt = 0.2});
-  for (int a = 0; a < 8; ++a)
-    for (int b = 0; b < 8; ++b)
-      for (int c = 0; c < 8; ++c)
-        sim.grains().add_grain(Vec3(2.5e-4 + 5e-4 * a, 0.006 + 2.5e-4 + 5e-4 * b, 2.5e-4 + 5e-4 * c), 2.4e-4, 2500.0,
-                               Vec3(0.01, 0.0, 0.0));
+  add_dense_cloud(sim.grains());
   const double p0 = grain_momentum(sim.grains(), 0);
   sim.step();
   CHECK(std::abs(grain_momentum(sim.grains(), 0) + fluid_momentum(sim.fluid(), 0) - p0) <= 1e-10 * p0);
@@ -545,11 +549,7 @@ TEST_CASE("held drag: grains relax to the interval's fluid velocity, the parcel 
     pol.drag_response = response;
     Scene sim([] { return still_fluid(0.004, 0.016, 0.004, 2, 8, 2); }, box_grains(0.004, 0.016, 0.004, Vec3::Zero()), pol,
               StepperConfig{.dem_dt = 5e-4, .fluid_dt = 0.2});
-    for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b)
-        for (int c = 0; c < 8; ++c)
-          sim.grains().add_grain(Vec3(2.5e-4 + 5e-4 * a, 0.006 + 2.5e-4 + 5e-4 * b, 2.5e-4 + 5e-4 * c), 2.4e-4, 2500.0,
-                                 Vec3(0.01, 0.0, 0.0));
+    add_dense_cloud(sim.grains());
     const double p0 = grain_momentum(sim.grains(), 0);
     sim.step();
     const double p1 = grain_momentum(sim.grains(), 0);

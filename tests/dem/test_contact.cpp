@@ -217,22 +217,25 @@ InclineRun slide_on_incline(Law law, double angle_deg, double g) {
   return {(v - v0) / (10000 * dt), v};
 }
 
-TEST_CASE("Coulomb sliding of a block on an incline below and above the friction angle", "[dem][contact][friction]") {
-  const double mu = 0.5, g = 9.81;
-  for (double angle_deg : {20.0, 35.0}) {  // friction angle atan(0.5) = 26.6 deg
-    const double th = angle_deg * std::numbers::pi / 180.0;
-    dem::contact::HertzMindlin law;
-    law.friction = mu;
-    const InclineRun r = slide_on_incline(law, angle_deg, g);
-    const double expected = std::max(0.0, g * (std::sin(th) - mu * std::cos(th)));
-    INFO("angle " << angle_deg << " a = " << r.a << " expected " << expected);
-    if (expected == 0.0) {
-      CHECK(std::abs(r.a) < 1e-3 * g);
-      CHECK(std::abs(r.v) < 1e-4);
-    } else {
-      CHECK(r.a == Approx(expected).epsilon(0.01));
+TEST_CASE("Coulomb sliding of a block on an incline below and above the friction angle, for both Coulomb limits",
+          "[dem][contact][friction][coulomb]") {
+  const double mu = 0.5, g = 9.81;  // friction angle atan(0.5) = 26.57 deg
+  for (const auto limit : {dem::contact::CoulombLimit::spring, dem::contact::CoulombLimit::total})
+    for (double angle_deg : {20.0, 26.0, 27.5, 35.0}) {
+      const double th = angle_deg * std::numbers::pi / 180.0;
+      dem::contact::HertzMindlin law;
+      law.friction = mu;
+      law.coulomb_limit = limit;
+      const InclineRun r = slide_on_incline(law, angle_deg, g);
+      const double expected = std::max(0.0, g * (std::sin(th) - mu * std::cos(th)));
+      INFO("limit " << static_cast<int>(limit) << " angle " << angle_deg << " a = " << r.a << " expected " << expected);
+      if (expected == 0.0) {
+        CHECK(std::abs(r.a) < 1e-3 * g);
+        CHECK(std::abs(r.v) < 1e-4);
+      } else {
+        CHECK(r.a == Approx(expected).epsilon(0.01));
+      }
     }
-  }
 }
 
 TEMPLATE_TEST_CASE("wall_friction sets the grain-wall Coulomb limit apart from the grain-grain one", "[dem][contact][friction]",

@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The strict Coulomb limit (CoulombLimit::total) against rigid-body Coulomb mechanics: a
 // spinning sphere landing on a plane while sliding (the rebound's tangential velocity and
-// spin follow from the normal impulse alone), a block on an incline on both sides of the
-// friction angle; and the default (LIGGGHTS') limit, which lets spring + damping exceed
-// mu |F_n| at a contact's first steps.
+// spin follow from the normal impulse alone); and the default (LIGGGHTS') limit, which lets
+// spring + damping exceed mu |F_n| at a contact's first steps. The block on an incline at the
+// friction angle, for both limits, is in test_contact.cpp (its incline helper).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "lesdem/dem.hpp"
 
@@ -55,22 +54,6 @@ Landing land(CoulombLimit limit, double mu, double vx0, double vn, double wz0) {
   return r;
 }
 
-double incline_acceleration(CoulombLimit limit, double mu, double angle_deg, double& v_end) {
-  using Block = dem::System<dem::contact::HertzMindlin, dem::rolling::None, dem::rotation::None>;
-  const double g = 9.81, th = angle_deg * std::numbers::pi / 180.0, dt = 2e-6;
-  dem::contact::HertzMindlin law;
-  law.friction = mu, law.restitution = 0.3, law.coulomb_limit = limit;
-  dem::SystemConfig cfg;
-  cfg.walls.push_back(dem::PlaneWall::floor(0.0));
-  cfg.gravity = Vec3(g * std::sin(th), -g * std::cos(th), 0.0);
-  Block s(law, cfg);
-  s.add_grain(Vec3(0, kRadius * 0.999, 0), kRadius, kDensity);
-  for (int k = 0; k < 20000; ++k) s.step(dt);
-  const double v0 = s.particles().get<dem::field::Velocity>(0).x();
-  for (int k = 0; k < 10000; ++k) s.step(dt);
-  v_end = s.particles().get<dem::field::Velocity>(0).x();
-  return (v_end - v0) / (10000 * dt);
-}
 }  // namespace
 
 TEST_CASE("strict Coulomb: a spinning sphere landing while sliding rebounds as the rigid-body Coulomb solution",
@@ -96,23 +79,6 @@ TEST_CASE("strict Coulomb: a spinning sphere landing while sliding rebounds as t
   INFO("default: vx1 " << d.vx << " max ratio " << d.max_ratio);
   CHECK(d.max_ratio > 1.5);
   CHECK(d.vx < r.vx);
-}
-
-TEST_CASE("strict Coulomb: a block on an incline holds below the friction angle and slides at g (sin - mu cos) above it",
-          "[dem][contact][friction][coulomb]") {
-  const double mu = 0.5, g = 9.81;  // friction angle 26.57 deg
-  for (double angle : {20.0, 26.0, 27.5, 35.0}) {
-    const double th = angle * std::numbers::pi / 180.0;
-    double v = 0;
-    const double a = incline_acceleration(CoulombLimit::total, mu, angle, v);
-    const double expected = std::max(0.0, g * (std::sin(th) - mu * std::cos(th)));
-    INFO("angle " << angle << " a = " << a << " expected " << expected);
-    if (expected == 0.0) {
-      CHECK(std::abs(v) < 1e-4);
-    } else {
-      CHECK(a == Approx(expected).epsilon(0.02));
-    }
-  }
 }
 
 TEST_CASE("a Coulomb limit outside the enum is refused by name", "[dem][contact][errors]") {

@@ -83,12 +83,11 @@ class Coupler {
     require_in_range("coupling.min_void_fraction", policy.min_void_fraction, 0.0, 1.0, {false, false});
     if (policy.drag_response != DragResponse::parcel && policy.drag_response != DragResponse::held)
       throw Error("coupling.drag_response", std::to_string(static_cast<int>(policy.drag_response)), "parcel (0), held (1)");
-    parcel_response_ = policy.drag_response == DragResponse::parcel;
     if (policy.drag_velocity != DragVelocity::interpolated && policy.drag_velocity != DragVelocity::cells)
       throw Error("coupling.drag_velocity", std::to_string(static_cast<int>(policy.drag_velocity)), "interpolated (0), cells (1)");
     if (policy.drag_velocity == DragVelocity::cells && !need_eps)
       throw Error("coupling.drag_velocity", "cells", "interpolated (a scene without void-fraction weights)");
-    cell_velocity_ = policy.drag_velocity == DragVelocity::cells;
+
     // Every parameter of the scene's coupling policies is checked here, once.
     if constexpr (requires { policy.void_fraction.validated(); }) policy_.void_fraction = policy.void_fraction.validated();
     policy_.forces = policy.forces.validated();
@@ -144,7 +143,7 @@ class Coupler {
           parcel += weights_.weight(q) * eps_.fluid_per_solid[c];
         }
         s.void_fraction = e;
-        if (cell_velocity_) {  // the weights' cells' centre velocities (DragVelocity::cells)
+        if (policy_.drag_velocity == DragVelocity::cells) {  // the weights' cells' centre velocities
           Vec3 u = Vec3::Zero();
           for (auto q = weights_.begin(i); q < weights_.end(i); ++q) u += weights_.weight(q) * cell_centre_velocity(fluid, weights_.cell(q));
           s.velocity = u;
@@ -163,7 +162,7 @@ class Coupler {
       auto& d = drag_[i];
       d.effective_mass = m[i] + f.added_mass;
       const double rate = f.drag_coefficient / d.effective_mass;
-      const double ratio = two_way && parcel_response_ && parcel > 0.0 ? d.effective_mass / (rho * gs.volume() * parcel) : 0.0;
+      const double ratio = two_way && policy_.drag_response == DragResponse::parcel && parcel > 0.0 ? d.effective_mass / (rho * gs.volume() * parcel) : 0.0;
       d.rate = rate / (1.0 + ratio * half * rate);  // the parcel's response, fixed for the interval
       d.share = ratio / d.effective_mass;
       d.target = s.velocity;
@@ -353,8 +352,6 @@ class Coupler {
   std::vector<double> row_momentum_, cell_momentum_;
   FaceSource source_;
   double interval_ = 0, last_dt_ = 0, eps_interval_ = 0;
-  bool parcel_response_ = true;  // DragResponse::parcel
-  bool cell_velocity_ = false;    // DragVelocity::cells
 };
 
 }  // namespace lesdem::coupling
