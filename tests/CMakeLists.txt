@@ -12,6 +12,7 @@ function(lesdem_add_test_area name label)
   target_link_libraries(${name} PRIVATE lesdem::lesdem lesdem_warnings lesdem_catch_main)
   target_compile_options(${name} PRIVATE -Werror)
   target_compile_definitions(${name} PRIVATE LESDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # common/ helpers
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
 endfunction()
 

@@ -10,16 +10,13 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <limits>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lesdem/lesdem.hpp"
 #include "barchan_params.hpp"
-#include "barchan_pile.hpp"
-#include "barchan_report.hpp"
+#include "barchan_phases.hpp"
 #include "bedform_output.hpp"
 #include "dune_study.hpp"
 #include "example_support.hpp"
@@ -88,43 +85,7 @@ Grains make_grains(const Params& p) {
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, p.wall_rolling});
 }
 
-// The pile's grains: a random fill of a cone with the pour's packing; what does not fit rains
-// from a column above it.
-void fill_pile(Grains& grains, const Params& p, bool quiet) {
-  const double vp = std::numbers::pi * p.d * p.d * p.d / 6.0;
-  const double h_fill = 3.0 * static_cast<double>(p.grains) * vp / (p.pour_packing * std::numbers::pi * p.pile_radius * p.pile_radius);
-  const bx::Cone cone{ld::Vec3(p.pile_x, 0.0, 0.5 * p.lz), p.pile_radius, std::min(h_fill, 0.9 * p.ly)};
-  const ld::dem::insertion::Diameters diameters{p.d * (1.0 - p.d_spread), p.d * (1.0 + p.d_spread)};
-  const auto n = static_cast<std::size_t>(p.grains);
-  auto spheres = ld::dem::insertion::random_fill(cone, n, diameters, static_cast<std::uint64_t>(p.seed), {}, 200000);
-  if (spheres.size() < n) {
-    const ld::dem::insertion::Cylinder col{ld::Vec3(p.pile_x, 0.0, 0.5 * p.lz), 0.6 * p.pile_radius, cone.height, 0.95 * p.ly};
-    auto more = ld::dem::insertion::random_fill(col, n - spheres.size(), diameters, static_cast<std::uint64_t>(p.seed + 1), spheres, 200000);
-    spheres.insert(spheres.end(), more.begin(), more.end());
-  }
-  for (const auto& s : spheres) grains.add_grain(s.centre, s.radius, p.rho_p);
-  if (!quiet) std::cerr << "lesdem-barchan: " << grains.size() << " grains in a cone fill " << cone.height * 1e3 << " mm high\n";
-}
-
 std::string fmt(double v, const char* f = "%.4g") { return bx::detail::num(v, f); }
-
-// A run resumed into another directory takes its pile and (when it has one) its spin-up along.
-void copy_run_files(const fs::path& from, const fs::path& to, const fs::path& spinup) {
-  if (from == to) return;
-  if (!fs::exists(from / "pile.bin"))
-    throw ld::Error("--resume " + from.string(), "no pile.bin", "the directory of a coupled lesdem-barchan run");
-  if (fs::exists(spinup)) fs::copy_file(spinup, to / "spinup.bin", fs::copy_options::overwrite_existing);
-  fs::copy_file(from / "pile.bin", to / "pile.bin", fs::copy_options::overwrite_existing);
-}
-
-// Steps `sim` through lesdem::run for `duration` s of its time with a progress line.
-template <class Scene, class Extra>
-void run_phase(Scene& sim, double duration, const std::string& label, const ld::ProgressOptions& popt, Extra extra) {
-  const double t0 = sim.time();
-  ld::ProgressReporter progress(std::cerr, 0.0, duration, label, popt);
-  ld::run(sim, t0 + duration, [](auto&, const std::string&) {}, [&](Scene& s) { progress.update(s.time() - t0, s.steps(), extra(s)); });
-  progress.finish(sim.time() - t0, sim.steps(), extra(sim));
-}
 
 // ---- the driver: the phases in order ----------------------------------------------------------
 template <class Scene>
@@ -151,12 +112,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
                                          .seed_file = p.spinup_seed, .t_after_seed = p.t_after_seed,
                                          .label = p.preset, .progress = popt},
                        std::cerr, quiet);
-  if (!resuming && !p.write_seed.empty()) {
-    auto flow = make_fluid(p, p.u_bulk);
-    ld::io::load_checkpoint(spin.file, flow);
-    ld::io::write_flow_seed(p.write_seed, flow);
-    if (!quiet) std::cerr << "lesdem-barchan: wrote the flow seed " << p.write_seed << " (t = " << flow.time() << " s)\n";
-  }
+  if (!resuming && !p.write_seed.empty()) ex::write_seed_of(spin.file, p.write_seed, [&] { return make_fluid(p, p.u_bulk); }, std::cerr, quiet);
 
   // The coupled scene, its fluid at rest (flow rate held at 0) for the pour; a resumed run
   // restores the whole scene and the run's record from its state.bin.
@@ -171,39 +127,15 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     sim.load(*state);
     rec.load(*state);
     spin.wall = rec.spinup_wall, spin.u_tau = rec.spinup_u_tau, spin.time = rec.spinup_time;
-    copy_run_files(resume_dir, out, spin.file);
+    bx::copy_run_files(resume_dir, out, spin.file);
   } else {
-    fill_pile(grains, p, quiet);
+    bx::fill_pile(grains, p, quiet);
   }
   const ld::SceneAdvice advice = ld::advise(sim, p.u_tau_guess);  // the paper: s = 2.5, Ga = 43, Im = 74, theta = 0.04 / 0.06
   if (!quiet) ld::describe(sim, std::cerr), std::cerr << "  " << advice.str() << "  L_drag = " << l_drag * 1e3 << " mm\n";
 
-  if (!resuming) {
-    // Phase 2: the pour in still water, with the pour's own floor friction when one is set.
-    const double w0 = ld::wall_seconds();
-    const auto flow_law = grains.law();
-    auto pour_law = flow_law;
-    if (p.pour_wall_friction >= 0) pour_law.wall_friction = p.pour_wall_friction, grains.set_law(pour_law);
-    run_phase(sim, p.t_pour, p.preset + " pour", popt, [&](Scene&) { return "max speed " + fmt(grains.max_speed()) + " m/s"; });
-    rec.pour_wall = ld::wall_seconds() - w0;
-    ld::io::CheckpointWriter w;
-    bx::save_grains(w, "pile", grains);
-    w.write(pile_file);
-    // Phase 3 starts: the spin-up field replaces the still water.
-    grains.set_law(flow_law);
-    ld::io::load_checkpoint(spin.file, sim.fluid());
-    if (p.t_hold > 0) {  // the pile held in place while the imposed field adjusts to it, then released at rest
-      const double w1 = ld::wall_seconds();
-      const ld::analysis::DisplacementSince frozen(grains.particles());
-      ex::scale_grain_inertia(grains, p.fixed_bed_mass);
-      grains.set_gravity(ld::Vec3::Zero());
-      run_phase(sim, p.t_hold, p.preset + " hold", popt, [](Scene&) { return std::string("pile held"); });
-      rec.hold_disp = frozen.max_displacement(grains.particles(), p.recirculate ? p.lx : 0.0, p.lz);
-      ex::scale_grain_inertia(grains, 1.0 / p.fixed_bed_mass);
-      grains.set_gravity(gravity);
-      rec.hold_wall = ld::wall_seconds() - w1;
-    }
-    rec.t0 = sim.time(), rec.next_frame = rec.next_vtk = rec.next_vtk_fluid = rec.t0;
+  if (!resuming) {  // Phase 2: the pour in still water; phase 3 starts with the spin-up field imposed on it
+    bx::pour_and_impose(sim, p, rec, pile_file, spin.file, gravity, popt);
     rec.spinup_wall = spin.wall, rec.spinup_u_tau = spin.u_tau, rec.spinup_time = spin.time;
   }
 
@@ -219,8 +151,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   study.forces.snapshot(grains.particles());
 
   // Phase 3: the coupled run. lesdem::run steps the scene; its observers measure and write.
-  ld::io::PvdCollection pvd_grains(out / "grains.pvd"), pvd_bed(out / "bed.pvd"), pvd_fluid(out / "fluid.pvd");
-  if (resuming) for (auto* pvd : {&pvd_grains, &pvd_bed, &pvd_fluid}) pvd->resume(sim.time() - rec.t0);
+  bx::VtkFrames vtk_out(out, resuming ? sim.time() - rec.t0 : -1.0);
   std::vector<double> step_wall;
   double tc_est = study.tc_estimate(p.expected_tc), wall_mark = ld::wall_seconds();
   const double session_wall0 = ld::wall_seconds();
@@ -239,19 +170,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
                           s.fluid().bulk_velocity(), std::sqrt(std::abs(s.fluid().wall_shear_stress())), ld::wall_seconds() - wall_start});
     tc_est = study.tc_estimate(p.expected_tc);
   }, rec.next_frame);
-  auto vtk = ld::every(p.vtk_dt, [&](Scene& s) {  // grains and bed frames
-    const std::string g = "grains_" + std::to_string(rec.vtk_count) + ".vtp", b = "bed_" + std::to_string(rec.vtk_count) + ".vti";
-    ex::write_grains_vtp(out / g, grains, study.forces);
-    ex::build_bed(study.map, grains);
-    ld::analysis::write_vti(out / b, study.map);
-    pvd_grains.add(t_rel(s), g), pvd_grains.write(), pvd_bed.add(t_rel(s), b), pvd_bed.write();
-    ++rec.vtk_count;
-  }, rec.next_vtk);
-  auto vtk_fluid = ld::every(p.vtk_fluid_dt, [&](Scene& s) {  // flow frames with the void fraction
-    const std::string f = "fluid_" + std::to_string(rec.vtk_fluid_count++) + ".vtr";
-    ex::write_fluid_vtr(out / f, s.fluid(), &s.coupling().void_fraction().eps);
-    pvd_fluid.add(t_rel(s), f), pvd_fluid.write();
-  }, rec.next_vtk_fluid);
+  auto vtk = ld::every(p.vtk_dt, [&](Scene& s) { vtk_out.grains_and_bed(grains, study, t_rel(s), rec.vtk_count); }, rec.next_vtk);
+  auto vtk_fluid = ld::every(p.vtk_fluid_dt, [&](Scene& s) { vtk_out.flow(s, t_rel(s), rec.vtk_fluid_count); }, rec.next_vtk_fluid);
   ld::ProgressReporter progress(std::cerr, t_rel(sim), p.t_end, p.preset + " coupled", popt);
   auto progress_line = [&](Scene& s) {
     const double steps_s = (rec.steps_coupled - steps_at_start) / std::max(1e-9, ld::wall_seconds() - session_wall0);
@@ -261,18 +181,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
                                              std::to_string(grains.size()) + "  rebuilds " + std::to_string(grains.rebuild_count()) + cg);
   };
   auto save_state = [&] {  // the whole scene, the measurements and the run's record
-    ld::io::CheckpointWriter w;
-    w.put("barchan/preset", p.preset);
-    w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));
-    w.put("barchan/equations", p.equations);
-    w.put("barchan/forces", p.forces);
-    w.put("barchan/coupling", p.choice.describe());
-    bx::save_grains(w, "grains", grains);  // the grains' public state, for scripts
-    sim.save(w);
-    study.save(w);
     rec.next_frame = frames.next, rec.next_vtk = vtk.next, rec.next_vtk_fluid = vtk_fluid.next;
-    rec.save(w, coupled_wall());
-    w.write(state_file);
+    bx::save_run_state(state_file, p, sim, study, rec, coupled_wall());
   };
   double next_ckpt = session_wall0 + 60.0 * (p.checkpoint_minutes > 0 ? p.checkpoint_minutes : 1e12);
   auto checkpoints = [&](Scene&) {
@@ -304,29 +214,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const double sec_per_sim_sec = t_final > 0 ? rec.wall_coupled / t_final : 0.0;  // over all sessions
 
   // The dune's analysis: final bed, the frames while it is a dune, horn grains, PDFs.
-  bx::Outcome o;
-  ex::build_bed(study.map, grains);
-  o.final_geom = ld::analysis::measure_dune(study.map, study.dune);
-  ld::analysis::write_vti(out / "bed_final.vti", study.map);
-  o.t_dissolved = bx::truncate_at_dissolution(study.tracker);
-  if (std::isfinite(o.t_dissolved) && !quiet)
-    std::cerr << "lesdem-barchan: the dune kept less than half its volume from t = " << o.t_dissolved
-              << " s on; the shape analysis uses the frames before\n";
-  o.ts = study.tracker.timescales();
-  o.tc = std::isfinite(o.ts.t_c) && o.ts.t_c > 0 ? o.ts.t_c : std::numeric_limits<double>::quiet_NaN();
-  bx::write_dune_tables(study.tracker, o.tc, l_drag, out);
-  // The per-session series (tracked grain, plane forces, steps) are not in the checkpoint: a
-  // --resume that steps rewrites them; one that only analyses keeps the earlier files.
   const bool session_stepped = rec.steps_coupled > steps_at_start;
-  if (session_stepped || !resuming) {
-    study.series.write(out / "timeseries.csv");
-    study.force_series.write(out / "tracked_grain_force.csv");
-  }
-  study.flux.table().write(out / "flux.csv");
-  o.horns = bx::analyse_horn_grains(study.tracker, study.tracks, pile.ids, pile.xyz, so.bed, study.dune,
-                                    bx::HornOptions{.grain_radius = 0.5 * p.d, .pile_radius = p.pile_radius, .drag_length = l_drag,
-                                                    .lz = p.lz, .lx = p.recirculate ? p.lx : 0.0}, out);
-  if (session_stepped || !resuming) bx::write_plane_force_pdfs(study.plane_fx, study.plane_fz, out);
+  bx::Outcome o = bx::analyse_dune_run(study, grains, pile, so, p, session_stepped || !resuming, quiet, out);
 
   // Phase 4: the fixed bed (the paper: grain density increased after 2.5 t_c).
   if (p.fixed_bed > 0 && o.final_geom.found && !stopped_early)
@@ -336,15 +225,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
                                 o.final_geom, study.map, out);
 
   // The summary and the report beside the paper's values, then the plots.
-  o.grains_initial = static_cast<long long>(pile.ids.size()), o.grains_final = static_cast<long long>(grains.size());
-  o.stopped_early = stopped_early, o.t_final = t_final, o.t_end = p.t_end, o.pile = pile.geometry, o.planes = so.planes;
-  for (std::size_t q = 0; q < so.planes.size(); ++q) o.plane_net.push_back(study.flux.total_net(q));
-  o.tau_final = sim.fluid().wall_shear_stress(), o.u_tau_final = std::sqrt(std::abs(o.tau_final));
-  o.u_bulk_final = sim.fluid().bulk_velocity();
-  o.sec_per_sim_sec = sec_per_sim_sec, o.median_step = ex::median(step_wall), o.session_wall = ld::wall_seconds() - wall_start;
-  o.dem_rebuilds = grains.rebuild_count(), o.dem_rebuild_seconds = grains.rebuild_seconds(), o.advice = advice;
-  for (const auto& ph : sim.timers().phases()) o.timers.emplace_back(ph.name, ph.seconds);
-  for (const auto& ph : sim.fluid().timers().phases()) o.timers.emplace_back("fluid_" + ph.name, ph.seconds);
+  o.stopped_early = stopped_early, o.t_final = t_final, o.t_end = p.t_end;
+  o.advice = advice;
+  bx::record_costs(o, sim, sec_per_sim_sec, ex::median(step_wall), ld::wall_seconds() - wall_start);
   const auto summary = bx::write_summary_and_report(p, bx::parameters_json(p), rec, spin, o, out);
   ex::run_python_plot("lesdem-barchan", LESDEM_BARCHAN_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet) std::cout << summary.str() << "\n";

@@ -19,10 +19,12 @@
 #include "lesdem/analysis/bed_load.hpp"
 #include "coupling_choices.hpp"
 #include "example_support.hpp"
+#include "phases.hpp"
 
 namespace fs = std::filesystem;
 namespace ld = lesdem;
 namespace bl = lesdem::analysis::bedload;
+namespace ex = lesdem::examples;
 
 // ---- the scene: the barchan example's, the paper's (include/lesdem/presets.hpp) ------------
 using Scene = ld::presets::PaperBarchan;
@@ -171,13 +173,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   if (spheres.size() < n_grains)
     throw ld::Error("pour_packing", ld::detail::to_text(p.pour_packing), "a fill the random insertion reaches (lower it)");
   for (const auto& sp : spheres) grains.add_grain(sp.centre, sp.radius, p.rho_p);
-  {
-    ld::ProgressReporter pr(std::cerr, 0.0, p.t_pour, p.preset + " pour", popt);
-    ld::run(sim, p.t_pour, no_stop, [&](Sim& s) {
-      pr.update(grains.time(), s.steps(), "max speed " + std::to_string(grains.max_speed()) + " m/s" + rebuilds(grains));
-    });
-    pr.finish(grains.time(), sim.steps());
-  }
+  ex::run_phase(sim, p.t_pour, p.preset + " pour", popt, [&](Sim&) { return "max speed " + std::to_string(grains.max_speed()) + " m/s" + rebuilds(grains); });
   const auto& pa = grains.particles();
   const std::size_t n = pa.size();
   const ld::analysis::SolidFractionProfile settled(std::span<const double>(pa.data<ld::dem::field::Position>(), 3 * n),
@@ -189,20 +185,10 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   // 2. The flow imposed over the held bed, at the target bulk velocity.
   sim.fluid().set_turbulent(p.u_bulk, p.u_tau_guess, 0.15, static_cast<std::uint64_t>(p.seed));
   sim.fluid().set_target_bulk_velocity(p.u_bulk);
-  ld::examples::scale_grain_inertia(grains, 1e5);
-  grains.set_gravity(ld::Vec3::Zero());
-  const double t_hold0 = sim.fluid().time();
-  {
-    ld::ProgressReporter pr(std::cerr, 0.0, p.t_hold, p.preset + " hold", popt);
-    ld::run(sim, t_hold0 + p.t_hold, no_stop, [&](Sim& s) {
-      pr.update(s.time() - t_hold0, s.steps(),
-                "bed held, u_b " + std::to_string(s.fluid().bulk_velocity()) + ", max |u| " + std::to_string(s.fluid().max_velocity()) +
-                    ", max grain speed " + std::to_string(grains.max_speed()) + rebuilds(grains));
-    });
-    pr.finish(sim.fluid().time() - t_hold0, sim.steps());
-  }
-  ld::examples::scale_grain_inertia(grains, 1e-5);
-  grains.set_gravity(gravity);
+  ex::hold_grains(sim, p.t_hold, 1e5, gravity, p.preset + " hold", popt, [&](Sim& sm) {
+    return "bed held, u_b " + std::to_string(sm.fluid().bulk_velocity()) + ", max |u| " + std::to_string(sm.fluid().max_velocity()) +
+           ", max grain speed " + std::to_string(grains.max_speed()) + rebuilds(grains);
+  });
 
   // 3. Released: the flux and the bed stress, one frame every frame_dt.
   const double t0 = sim.fluid().time(), w_run = ld::wall_seconds();
@@ -246,8 +232,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   j.set("averaged_seconds", p.t_run - p.t_skip).set("frames_averaged", qs.size());
   j.set("seconds_per_simulated_second", run_wall / p.t_run).set("wall_seconds", ld::wall_seconds() - wall0);
   j.set("threads", ld::max_threads()).set("dem_rebuilds", grains.rebuild_count()).set("dem_rebuild_seconds", grains.rebuild_seconds());
-  ld::examples::write_summary(out, j);
-  ld::examples::run_python_plot("lesdem-bedload", LESDEM_BEDLOAD_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
+  ex::write_summary(out, j);
+  ex::run_python_plot("lesdem-bedload", LESDEM_BEDLOAD_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet)
     std::cerr << "lesdem-bedload: theta_bed = " << theta << ", q* = " << qstar << " (Wong-Parker " << bl::wong_parker(theta)
               << ", Cheng " << bl::cheng(theta) << "), " << run_wall / p.t_run << " wall s per simulated s; " << out / "summary.json" << "\n";

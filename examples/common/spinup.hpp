@@ -136,4 +136,14 @@ SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool 
   return r;
 }
 
+/// Writes the spun-up field of `spinup_file` as a flow seed `seed_file` (io/flow_seed.hpp), the
+/// developed field a later spin-up starts from; `make()` gives a fluid of the same grid.
+template <class Make>
+void write_seed_of(const std::filesystem::path& spinup_file, const std::filesystem::path& seed_file, Make make, std::ostream& log, bool quiet) {
+  auto flow = make();
+  io::load_checkpoint(spinup_file, flow);
+  io::write_flow_seed(seed_file, flow);
+  if (!quiet) log << "wrote the flow seed " << seed_file.string() << " (t = " << flow.time() << " s)\n";
+}
+
 }  // namespace lesdem::examples

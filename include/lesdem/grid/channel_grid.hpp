@@ -5,6 +5,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,19 +32,33 @@ class ChannelGrid {
 
  public:
   using stretching_type = Stretching;  ///< the wall-normal stretching policy
+  static constexpr double min_length = 1e-6;  ///< smallest lx, ly, lz accepted, m
+  static constexpr double max_length = 1e6;   ///< largest lx, ly, lz accepted, m
 
-  /// \param lx, ly, lz domain lengths in m (> 0); ly = 2 delta, the wall distance
+  /// \param lx, ly, lz domain lengths in m, in [min_length, max_length]; ly = 2 delta, the
+  ///        wall distance
   /// \param nx, nz cells in the periodic directions (>= 1)
-  /// \param ny cells between the walls (>= 4)
+  /// \param ny cells between the walls (>= 4); (nx + 2) (ny + 3) (nz + 2) <= 2^31 - 1
   /// \param s wall-normal stretching (default-constructed by default)
   ChannelGrid(double lx, double ly, double lz, int nx, int ny, int nz, Stretching s = {})
       : lx_(lx), ly_(ly), lz_(lz), nx_(nx), ny_(ny), nz_(nz), stretching_(s) {
-    require_positive("ChannelGrid.lx", lx);
-    require_positive("ChannelGrid.ly", ly);
-    require_positive("ChannelGrid.lz", lz);
+    // A micrometre to a thousand kilometres: cell volumes and the bulk average (products of
+    // three lengths) stay far from underflow and overflow.
+    require_in_range("ChannelGrid.lx", lx, min_length, max_length);
+    require_in_range("ChannelGrid.ly", ly, min_length, max_length);
+    require_in_range("ChannelGrid.lz", lz, min_length, max_length);
     require_at_least("ChannelGrid.nx", nx, 1);
     require_at_least("ChannelGrid.ny", ny, 4);
     require_at_least("ChannelGrid.nz", nz, 1);
+    // The fields index their points, ghosts included, with int: the count is bounded before
+    // anything is allocated (the largest of nx, ny, nz is named).
+    const double points = (nx + 2.0) * (ny + 3.0) * (nz + 2.0);
+    if (points > static_cast<double>(std::numeric_limits<int>::max())) {
+      const char* axis = nx >= ny && nx >= nz ? "ChannelGrid.nx" : (ny >= nz ? "ChannelGrid.ny" : "ChannelGrid.nz");
+      throw Error(axis, std::to_string(std::max({nx, ny, nz})),
+                  "(nx + 2) (ny + 3) (nz + 2) <= 2^31 - 1 points (int indexing of the fields), given " +
+                      std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz));
+    }
     yf_ = stretching_.faces(ny, ly);
     if (static_cast<int>(yf_.size()) != ny + 1)
       throw Error("ChannelGrid stretching face count", std::to_string(yf_.size()), "ny + 1");

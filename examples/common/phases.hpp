@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// The phases the bed examples share: a stretch of the coupled scene's time stepped through
+// lesdem::run with a progress line, and the hold (the grains frozen in place while an imposed
+// flow adjusts to them, then released at rest).
+#pragma once
+#include <string>
+
+#include "lesdem/core/progress.hpp"
+#include "lesdem/core/vec3.hpp"
+#include "lesdem/stepper/run.hpp"
+#include "example_support.hpp"
+
+namespace lesdem::examples {
+
+/// Steps `sim` through lesdem::run for `duration` s of its time with a progress line `label`;
+/// `note(sim)` gives the line's text. Nothing stops the phase early but an exception.
+template <class Scene, class Note>
+void run_phase(Scene& sim, double duration, const std::string& label, const ProgressOptions& popt, Note note) {
+  const double t0 = sim.time();
+  ProgressReporter progress(std::cerr, 0.0, duration, label, popt);
+  run(sim, t0 + duration, [](auto&, const std::string&) {}, [&](Scene& s) { progress.update(s.time() - t0, s.steps(), note(s)); });
+  progress.finish(sim.time() - t0, sim.steps(), note(sim));
+}
+
+/// Holds the grains for `duration` s: their mass and inertia times `mass_factor` and gravity
+/// off, so the flow's forces cannot move them while the two-way drag stops the through-flow;
+/// then releases them at rest under `gravity`.
+template <class Scene, class Note>
+void hold_grains(Scene& sim, double duration, double mass_factor, const Vec3& gravity, const std::string& label,
+                 const ProgressOptions& popt, Note note) {
+  auto& grains = sim.grains();
+  scale_grain_inertia(grains, mass_factor);
+  grains.set_gravity(Vec3::Zero());
+  run_phase(sim, duration, label, popt, note);
+  scale_grain_inertia(grains, 1.0 / mass_factor);
+  grains.set_gravity(gravity);
+}
+
+}  // namespace lesdem::examples
