@@ -89,7 +89,7 @@ I integer_value(Bad b) {
   }
 }
 
-/// One row: the name the error must contain, how a bad value is applied to a copy, the
+/// One row: the name the error must contain ("a|b": either), how a bad value is applied to a copy, the
 /// classes tried and the subset that must be refused.
 template <class T>
 struct Entry {
@@ -158,6 +158,17 @@ std::pair<bool, std::string> outcome(Call&& call) {
   }
 }
 
+/// True when `what` contains `name` or, for a name "a|b", one of its alternatives (a value
+/// refused by the check of a related parameter: d_min above d_max names d_max).
+inline bool names(const std::string& what, const std::string& name) {
+  for (std::size_t a = 0;;) {
+    const std::size_t b = name.find('|', a);
+    if (what.find(name.substr(a, b - a)) != std::string::npos) return true;
+    if (b == std::string::npos) return false;
+    a = b + 1;
+  }
+}
+
 inline void check_one(const std::string& where, const std::string& name, Bad b, bool must_refuse, bool threw,
                       const std::string& what) {
   INFO(where << ": " << name << " = " << label(b) << (must_refuse ? " must be refused" : " must be accepted")
@@ -166,7 +177,7 @@ inline void check_one(const std::string& where, const std::string& name, Bad b, 
     CHECK(threw);
     if (threw) {
       CHECK(what.find("non-lesdem: ") == std::string::npos);
-      CHECK(what.find(name) != std::string::npos);
+      CHECK(names(what, name));
     }
   } else {
     CHECK_FALSE(threw);

@@ -22,8 +22,12 @@ struct Domain {
   std::array<bool, 3> periodic{false, false, false};  ///< periodic x, y, z; default none
 
   Vec3 length() const { return hi - lo; }  ///< hi - lo, m
-  /// Throws lesdem::Error unless hi > lo on every periodic axis.
+  /// Throws lesdem::Error unless lo and hi are finite and hi > lo on every periodic axis.
   void validate() const {
+    for (int d = 0; d < 3; ++d) {
+      require_finite("dem.domain.lo[" + std::to_string(d) + "]", lo[d]);
+      require_finite("dem.domain.hi[" + std::to_string(d) + "]", hi[d]);
+    }
     for (int d = 0; d < 3; ++d)
       if (periodic[d] && !(hi[d] > lo[d]))
         throw Error("dem.domain.hi[" + std::to_string(d) + "]", lesdem::detail::to_text(hi[d]),
@@ -66,7 +70,7 @@ struct PlaneWall {
 struct Outflow {
   bool enabled = false;    ///< default false: no outflow
   int axis = 0;            ///< 0 = x, 1 = y, 2 = z; must not be periodic
-  double position = 0.0;   ///< m
+  double position = 0.0;   ///< m, finite
 };
 
 /// Grains that left through the outflow face, in the order they left.

@@ -84,9 +84,9 @@ class System {
       require_in_range("dem.outflow.axis", cfg_.outflow.axis, 0, 2);
       if (cfg_.domain.periodic[static_cast<std::size_t>(cfg_.outflow.axis)])
         throw Error("dem.outflow.axis", std::to_string(cfg_.outflow.axis), "an axis that is not periodic");
+      require_finite("dem.outflow.position", cfg_.outflow.position);
     }
-    for (int d = 0; d < 3; ++d)
-      if (!std::isfinite(cfg_.gravity[d])) throw Error("dem.gravity", lesdem::detail::to_text(cfg_.gravity[d]), "finite");
+    require_finite_gravity(cfg_.gravity);
     require_non_negative("dem.skin", cfg_.skin);
     require_at_least("dem.resort_interval", cfg_.resort_interval, 0);
     require_in_range("dem.dt_safety", cfg_.dt_safety, 0.0, 1.0, {false, true});
@@ -110,7 +110,11 @@ class System {
   const NeighborList& neighbor_list() const { return list_; }  ///< the Verlet list of the last build
   const OutflowRecord& outflow() const { return outflow_; }    ///< grains removed by the outflow face
   const Vec3& gravity() const { return cfg_.gravity; }  ///< m/s^2
-  void set_gravity(const Vec3& g) { cfg_.gravity = g; }  ///< sets gravity, m/s^2 (e.g. buoyant weight)
+  /// Sets gravity, m/s^2 (e.g. buoyant weight); throws lesdem::Error for a NaN or infinite component.
+  void set_gravity(const Vec3& g) {
+    require_finite_gravity(g);
+    cfg_.gravity = g;
+  }
   /// Verlet skin in use, m (fixed at the first neighbour build).
   double skin() const { return skin_; }
   long long rebuild_count() const { return rebuilds_; }  ///< neighbour-list builds so far
@@ -135,6 +139,10 @@ class System {
     require_positive("dem.grain.density", density);
     for (int d = 0; d < 3; ++d)
       if (!std::isfinite(x[d]) || !std::isfinite(v[d])) throw Error("dem.grain.position/velocity", lesdem::detail::to_text(x[d]), "finite");
+    for (int d = 0; d < 3; ++d) require_finite("dem.grain.omega", omega[d]);
+    if (const double m = density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; !(m > 0.0) || !std::isfinite(m))
+      throw Error("dem.grain.radius", lesdem::detail::to_text(radius),
+                  "a radius whose mass 4/3 pi density r^3 (density " + lesdem::detail::to_text(density) + ") is > 0 and finite");
     const std::size_t i = p_.add();
     p_.template get<field::Position>(i) = x;
     p_.template get<field::Velocity>(i) = v;
@@ -345,6 +353,10 @@ class System {
   }
 
  private:
+  static void require_finite_gravity(const Vec3& g) {
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(g[d])) throw Error("dem.gravity", lesdem::detail::to_text(g[d]), "finite");
+  }
   int threads() const { return p_.size() < cfg_.parallel_threshold ? 1 : std::max(1, max_threads()); }
   detail::GrainLoops loops() const { return {threads()}; }
   GrainColumns columns() const {

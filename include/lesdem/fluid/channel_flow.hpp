@@ -384,10 +384,11 @@ class ChannelFlow {
   /// stream function, discretely divergence-free) at the near-wall streak spacing
   /// lambda_z+ ~ 150 and at the box scale, meandering in x, streaks in u, and weak
   /// deterministic noise; projected afterwards.
+  /// Throws lesdem::Error for a non-finite ub, u_tau not > 0 or amplitude outside [0, 10].
   void set_turbulent(double ub, double u_tau, double amplitude = 0.1, std::uint64_t seed = 12345) {
     require_finite("set_turbulent ub", ub);
     require_positive("set_turbulent u_tau", u_tau);
-    require_non_negative("set_turbulent amplitude", amplitude);
+    require_in_range("set_turbulent amplitude", amplitude, 0.0, 10.0);  // of ub; 1e300 would overflow the field
     const double nu = props_.viscosity, h = 0.5 * m_.ly;
     auto reichardt = [&](double y) {
       const double yp = std::min(y, m_.ly - y) * u_tau / nu;

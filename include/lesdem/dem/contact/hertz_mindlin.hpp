@@ -70,10 +70,9 @@ struct HertzNormal {
 inline void validate_hertz_material(double e, double nu, double ew, double nuw, double rest) {
   require_positive("dem.contact.youngs_modulus", e);
   require_in_range("dem.contact.poisson_ratio", nu, -1.0, 0.5, {false, true});
-  if (ew != 0.0) {
-    require_positive("dem.contact.wall_youngs_modulus", ew);
-    require_in_range("dem.contact.wall_poisson_ratio", nuw, -1.0, 0.5, {false, true});
-  }
+  if (ew != 0.0) require_positive("dem.contact.wall_youngs_modulus", ew);
+  // checked even while unused (wall_youngs_modulus 0): a NaN is never a setting
+  require_in_range("dem.contact.wall_poisson_ratio", nuw, -1.0, 0.5, {false, true});
   require_in_range("dem.contact.restitution", rest, 0.0, 1.0, {false, true});
 }
 }  // namespace detail

@@ -3,9 +3,11 @@
 // or vertical cylinder with polydisperse diameters (random sequential addition on a hash
 // grid, also avoiding grains already present). Used to pour piles and build beds.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -25,9 +27,10 @@ struct Sphere {
 struct Diameters {
   double d_min = 0.5e-3;  ///< smallest diameter, m, > 0; default 0.5 mm
   double d_max = 0.5e-3;  ///< largest diameter, m, >= d_min; default 0.5 mm
-  /// Throws lesdem::Error unless 0 < d_min <= d_max.
+  /// Throws lesdem::Error unless 0 < d_min <= d_max, both finite.
   void validate() const {
     require_positive("dem.insertion.d_min", d_min);
+    require_positive("dem.insertion.d_max", d_max);
     if (!(d_max >= d_min)) throw Error("dem.insertion.d_max", lesdem::detail::to_text(d_max), ">= d_min");
   }
   /// One diameter drawn from rng, m.
@@ -46,6 +49,13 @@ struct Box {
   }
   bool fits(double r) const { return (hi - lo).minCoeff() > 2 * r; }  ///< a sphere of radius r fits
   Vec3 centre() const { return 0.5 * (lo + hi); }  ///< (lo + hi) / 2, m
+  /// Throws lesdem::Error unless the corners are finite.
+  void validate() const {
+    for (int d = 0; d < 3; ++d) {
+      require_finite("dem.insertion.box.lo", lo[d]);
+      require_finite("dem.insertion.box.hi", hi[d]);
+    }
+  }
 };
 
 /// Vertical (y) cylinder: axis through (x, z) = (centre.x, centre.z), y in [y_lo, y_hi].
@@ -65,14 +75,33 @@ struct Cylinder {
     }
   }
   bool fits(double r) const { return radius > r && y_hi - y_lo > 2 * r; }  ///< a sphere of radius r fits
+  /// Throws lesdem::Error unless every coordinate and the radius are finite (an infinite
+  /// radius would never draw a point inside).
+  void validate() const {
+    require_finite("dem.insertion.cylinder.centre", centre.x());
+    require_finite("dem.insertion.cylinder.centre", centre.z());
+    require_finite("dem.insertion.cylinder.radius", radius);
+    require_finite("dem.insertion.cylinder.y_lo", y_lo);
+    require_finite("dem.insertion.cylinder.y_hi", y_hi);
+  }
 };
 
-/// Cubic lattice of spheres of diameter d with spacing `spacing` (>= d) filling the box.
+/// The most spheres lattice() lays (a bound on what it allocates).
+inline constexpr double max_lattice_spheres = 1e8;
+
+/// Cubic lattice of spheres of diameter d with spacing `spacing` (>= d) filling the box
+/// (at most max_lattice_spheres).
 inline std::vector<Sphere> lattice(const Box& box, double d, double spacing) {
+  box.validate();
   require_positive("dem.insertion.diameter", d);
   if (!(spacing >= d)) throw Error("dem.insertion.spacing", lesdem::detail::to_text(spacing), ">= diameter");
   std::vector<Sphere> out;
   const Vec3 len = box.hi - box.lo;
+  double count = 1.0;
+  for (int e = 0; e < 3; ++e) count *= std::max(0.0, std::floor((len[e] - d) / spacing) + 1.0);
+  if (!(count <= max_lattice_spheres))
+    throw Error("dem.insertion.spacing", lesdem::detail::to_text(spacing),
+                "a spacing that lays at most 1e8 spheres in the box (this one: " + lesdem::detail::to_text(count) + ")");
   const int nx = static_cast<int>(std::floor((len.x() - d) / spacing)) + 1;
   const int ny = static_cast<int>(std::floor((len.y() - d) / spacing)) + 1;
   const int nz = static_cast<int>(std::floor((len.z() - d) / spacing)) + 1;
@@ -85,11 +114,15 @@ inline std::vector<Sphere> lattice(const Box& box, double d, double spacing) {
 
 /// Seeded random non-overlapping fill: up to `count` spheres inside `region` that overlap
 /// neither each other nor `existing`. Stops early (returns fewer) when max_attempts
-/// consecutive trials fail. Deterministic for a given seed.
+/// consecutive trials fail (max_attempts in [1, 1e9]: a full region then costs a bounded
+/// time). Deterministic for a given seed. A region with a validate() member is validated.
 template <class Region>
 std::vector<Sphere> random_fill(const Region& region, std::size_t count, const Diameters& dist, std::uint64_t seed,
                                 const std::vector<Sphere>& existing = {}, std::size_t max_attempts = 10000) {
   dist.validate();
+  if constexpr (requires { region.validate(); }) region.validate();
+  if (max_attempts < 1 || max_attempts > 1000000000)
+    throw Error("dem.insertion.max_attempts", std::to_string(max_attempts), "[1, 1e9]");
   if (!region.fits(0.5 * dist.d_max)) throw Error("dem.insertion.region", "too small", "larger than the largest diameter");
   Random rng(seed);
   const double h = dist.d_max;
@@ -101,7 +134,7 @@ std::vector<Sphere> random_fill(const Region& region, std::size_t count, const D
   std::unordered_multimap<std::uint64_t, Sphere> grid;
   for (const auto& s : existing) grid.emplace(key(s.centre, 0, 0, 0), s);
   std::vector<Sphere> out;
-  out.reserve(count);
+  out.reserve(std::min<std::size_t>(count, 1u << 16));  // count may be "as many as fit"
   std::size_t fails = 0;
   while (out.size() < count && fails < max_attempts) {
     const double r = 0.5 * dist.sample(rng);

@@ -18,6 +18,8 @@
 #pragma once
 #include <cmath>
 
+#include <string>
+
 #include "lesdem/core/error.hpp"
 #include "lesdem/fluid/equations/equations.hpp"
 
@@ -30,12 +32,14 @@ struct VolumeAveraged {
   /// Stop the pressure iterations when the residual's volume-weighted 2-norm is below
   /// tolerance times the right-hand side's. In (0, 1e-2].
   double tolerance = 1e-10;
-  /// Iterations allowed per projection before lesdem::Error. >= 1.
+  /// Iterations allowed per projection before lesdem::Error, in [1, 1e6] (each one is a
+  /// pressure solve: a larger bound would only hide a projection that cannot converge).
   int max_iterations = 100;
   /// Throws lesdem::Error naming a parameter outside its range.
   void validate() const {
     require_in_range("VolumeAveraged.tolerance", tolerance, 0.0, 1e-2, {false, true});
-    require_at_least("VolumeAveraged.max_iterations", max_iterations, 1);
+    if (max_iterations < 1 || max_iterations > 1000000)
+      throw Error("VolumeAveraged.max_iterations", std::to_string(max_iterations), "[1, 1000000]");
   }
 };
 static_assert(Equations<VolumeAveraged>);
