@@ -4,6 +4,7 @@
 // check that a run resumes with the scene it ran with.
 #pragma once
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -139,27 +140,44 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
     throw lesdem::Error("--preset", p.preset, names);
   }
   p.full_spinup = p.t_spinup, p.full_pour = p.t_pour, p.full_tc = p.expected_tc;
-  auto D = [&](const char* k, double& v) { v = cl.get(k, v); };
-  auto I = [&](const char* k, int& v) { v = static_cast<int>(cl.get_int(k, v)); };
-  D("lx", p.lx), D("ly", p.ly), D("lz", p.lz), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz);
-  D("expansion_ratio", p.expansion_ratio), D("first_cell", p.first_cell), D("u_bulk", p.u_bulk);
-  D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
-  D("rolling", p.rolling), D("friction", p.friction), D("wall_friction", p.wall_friction), D("wall_rolling", p.wall_rolling);
-  D("pour_wall_friction", p.pour_wall_friction);
-  D("restitution", p.restitution), D("youngs", p.youngs);
-  D("d_spread", p.d_spread), D("dem_dt", p.dem_dt), D("pile_radius", p.pile_radius), D("pile_x", p.pile_x), D("pour_packing", p.pour_packing);
-  D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_spinup", p.t_spinup), D("t_end", p.t_end), D("frame_dt", p.frame_dt);
-  D("flux_interval", p.flux_interval), D("vtk_dt", p.vtk_dt), D("vtk_fluid_dt", p.vtk_fluid_dt), D("bed_bin", p.bed_bin);
-  D("threshold", p.threshold), D("checkpoint_minutes", p.checkpoint_minutes), D("max_wall_minutes", p.max_wall_minutes);
-  D("expected_tc", p.expected_tc), D("fixed_bed", p.fixed_bed), D("fixed_bed_mass", p.fixed_bed_mass);
-  p.grains = cl.get_int("grains", p.grains);
+  // Every key read with the range it accepts (the preset's value is checked too); the
+  // bounds beyond the physical ones refuse the absurd (a 1e-300 m bin, a 1e300 s phase).
+  constexpr double big = std::numeric_limits<double>::max();
+  constexpr lesdem::Bounds open_low{false, true};
+  auto D = [&](const char* k, double& v, double lo, double hi, lesdem::Bounds b = {}) { v = cl.get(k, v, lo, hi, b); };
+  auto I = [&](const char* k, int& v, int lo, int hi) { v = cl.get_int(k, v, lo, hi); };
+  auto unset_or = [&](const char* k, double& v, double hi) {  // < 0: not set (a default applies)
+    v = cl.get(k, v);
+    if (!(v < 0 && std::isfinite(v)) && !(v >= 0 && v <= hi))
+      throw lesdem::Error(k, lesdem::detail::to_text(v), "< 0 (not set) or [0, " + lesdem::detail::to_text(hi) + "]");
+  };
+  D("lx", p.lx, 1e-4, 100.0), D("ly", p.ly, 1e-4, 100.0), D("lz", p.lz, 1e-4, 100.0);
+  I("nx", p.nx, 1, 4096), I("ny", p.ny, 1, 4096), I("nz", p.nz, 1, 4096);
+  D("expansion_ratio", p.expansion_ratio, 0.0, big), D("first_cell", p.first_cell, 0.0, big);
+  D("u_bulk", p.u_bulk, 0.0, 100.0), D("u_tau_guess", p.u_tau_guess, 0.0, 10.0, open_low);
+  D("cw", p.cw, 0.0, big), D("cfl", p.cfl, 1e-3, big), D("max_fluid_dt", p.max_fluid_dt, 1e-9, big);
+  D("rolling", p.rolling, 0.0, 10.0), D("friction", p.friction, 0.0, 10.0);
+  unset_or("wall_friction", p.wall_friction, 10.0), unset_or("wall_rolling", p.wall_rolling, 10.0);
+  unset_or("pour_wall_friction", p.pour_wall_friction, 10.0);
+  D("restitution", p.restitution, 0.0, big), D("youngs", p.youngs, 1.0, 1e13);
+  D("d_spread", p.d_spread, 0.0, 0.5, {true, false}), D("dem_dt", p.dem_dt, 1e-10, 1e-2);
+  D("pile_radius", p.pile_radius, 1e-4, 100.0), D("pile_x", p.pile_x, 0.0, big, open_low), D("pour_packing", p.pour_packing, 0.05, 0.5);
+  constexpr double t_max = 1e5;  // s: no phase of a laboratory dune lasts longer
+  D("t_pour", p.t_pour, 0.0, t_max), D("t_hold", p.t_hold, 0.0, t_max), D("t_spinup", p.t_spinup, 0.0, t_max);
+  D("t_end", p.t_end, 0.0, t_max, open_low);
+  D("frame_dt", p.frame_dt, 1e-6, big), D("flux_interval", p.flux_interval, 1e-6, big), D("vtk_dt", p.vtk_dt, 1e-6, big);
+  D("vtk_fluid_dt", p.vtk_fluid_dt, 1e-6, big), D("bed_bin", p.bed_bin, 1e-5, 1.0), D("threshold", p.threshold, 0.0, 1.0, open_low);
+  D("checkpoint_minutes", p.checkpoint_minutes, 0.0, big), D("max_wall_minutes", p.max_wall_minutes, 0.0, big);
+  D("expected_tc", p.expected_tc, 0.0, big, open_low), D("fixed_bed", p.fixed_bed, 0.0, t_max);
+  D("fixed_bed_mass", p.fixed_bed_mass, 1.0, 1e12);
+  p.grains = cl.get_int("grains", p.grains, 1LL, 10'000'000LL);
   p.seed = cl.get_int("seed", p.seed);
-  p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0) != 0;
+  p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0, 0, 1) != 0;
   p.spinup_from = cl.get_string("spinup_from", p.spinup_from);
   p.spinup_seed = cl.get_string("spinup_seed", p.spinup_seed);
   if (p.spinup_seed == "none") p.spinup_seed.clear();
   p.write_seed = cl.get_string("write_seed", p.write_seed);
-  D("t_after_seed", p.t_after_seed);
+  D("t_after_seed", p.t_after_seed, 0.0, t_max, open_low);
   p.equations = cl.get_string("equations", p.equations);
   if (p.equations != "incompressible" && p.equations != "volume-averaged")
     throw lesdem::Error("--set equations", p.equations, "incompressible, volume-averaged");
@@ -170,25 +188,10 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
     throw lesdem::Error("--set scene", p.choice.scene, "paper (cfdem takes forces=paper, equations=incompressible)");
   if (p.forces == "paper+lift" && p.equations != "incompressible")
     throw lesdem::Error("--set forces", p.forces, "paper with equations=volume-averaged (the lift is built for the single-phase scene)");
-  lesdem::require_positive("lx", p.lx), lesdem::require_positive("ly", p.ly), lesdem::require_positive("lz", p.lz);
-  lesdem::require_at_least("grains", p.grains, 1);
-  lesdem::require_positive("pile_radius", p.pile_radius);
-  lesdem::require_in_range("pile_x", p.pile_x, p.pile_radius, p.lx - p.pile_radius);
+  // The pile inside the channel (its radius checked before its place).
+  if (2 * p.pile_radius >= p.lx) throw lesdem::Error("pile_radius", lesdem::detail::to_text(p.pile_radius), "< lx / 2");
   if (2 * p.pile_radius >= p.lz) throw lesdem::Error("pile_radius", lesdem::detail::to_text(p.pile_radius), "< lz / 2");
-  lesdem::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
-  lesdem::require_in_range("d_spread", p.d_spread, 0.0, 0.5, {true, false});
-  lesdem::require_non_negative("t_spinup", p.t_spinup), lesdem::require_non_negative("t_pour", p.t_pour);
-  lesdem::require_positive("t_after_seed", p.t_after_seed);
-  lesdem::require_non_negative("t_hold", p.t_hold);
-  if (std::isnan(p.pour_wall_friction)) throw lesdem::Error("pour_wall_friction", "nan", "< 0 (= wall_friction) or >= 0");
-  lesdem::require_positive("t_end", p.t_end), lesdem::require_positive("frame_dt", p.frame_dt);
-  lesdem::require_positive("vtk_dt", p.vtk_dt), lesdem::require_positive("vtk_fluid_dt", p.vtk_fluid_dt);
-  lesdem::require_positive("bed_bin", p.bed_bin), lesdem::require_positive("threshold", p.threshold);
-  lesdem::require_non_negative("checkpoint_minutes", p.checkpoint_minutes);
-  lesdem::require_non_negative("max_wall_minutes", p.max_wall_minutes);
-  lesdem::require_positive("expected_tc", p.expected_tc);
-  lesdem::require_non_negative("fixed_bed", p.fixed_bed);
-  lesdem::require_at_least("fixed_bed_mass", p.fixed_bed_mass, 1.0);
+  lesdem::require_in_range("pile_x", p.pile_x, p.pile_radius, p.lx - p.pile_radius);
   return p;
 }
 

@@ -87,9 +87,23 @@ Grains make_grains(const Params& p) {
 
 std::string fmt(double v, const char* f = "%.4g") { return bx::detail::num(v, f); }
 
+// The coupled scene, its fluid at rest (flow rate held at 0) for the pour.
+template <class Scene>
+Scene make_scene(const Params& p) {
+  return Scene([&] { return make_fluid<typename Scene::fluid_type>(p, 0.0); }, make_grains(p),
+               p.choice.template coupling<typename Scene::coupling_type>(),
+               ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
+}
+
 // ---- the driver: the phases in order ----------------------------------------------------------
 template <class Scene>
 int run(const ld::io::CommandLine& cl, const Params& p) {
+  if (cl.check()) {  // --check: every part built (so every constructor checks its values), the pile filled, nothing run
+    Scene sim = make_scene<Scene>(p);
+    make_fluid(p, p.u_bulk);
+    bx::fill_pile(sim.grains(), p, true);
+    return ex::parameters_checked(cl);
+  }
   const double wall_start = ld::wall_seconds();
   const fs::path out = cl.out();
   fs::create_directories(out);
@@ -114,10 +128,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
                        std::cerr, quiet);
   if (!resuming && !p.write_seed.empty()) ex::write_seed_of(spin.file, p.write_seed, [&] { return make_fluid(p, p.u_bulk); }, std::cerr, quiet);
 
-  // The coupled scene, its fluid at rest (flow rate held at 0) for the pour; a resumed run
-  // restores the whole scene and the run's record from its state.bin.
-  Scene sim([&] { return make_fluid<typename Scene::fluid_type>(p, 0.0); }, make_grains(p),
-            p.choice.template coupling<typename Scene::coupling_type>(), ld::StepperConfig{.dem_dt = p.dem_dt, .fluid_dt = 0.0, .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt});
+  // The coupled scene; a resumed run restores it and the run's record from its state.bin.
+  Scene sim = make_scene<Scene>(p);
   Grains& grains = sim.grains();
   bx::RunRecord rec;
   std::optional<ld::io::CheckpointReader> state;

@@ -25,7 +25,7 @@ namespace lesdem::examples {
 struct CouplingChoices {
   std::string scene = "paper";          ///< paper | cfdem: which defaults the other keys override
   std::string void_fraction = "kernel";  ///< kernel | centre | divided
-  double min_void_fraction = 0.3;        ///< eps clamp, (0, 1)
+  double min_void_fraction = 0.3;        ///< eps clamp, [1e-3, 1)
   std::string drag_response = "parcel";  ///< parcel | held (coupling::DragResponse)
   std::string added_mass = "full";       ///< full | fluid (AddedMass::grain_acceleration)
   std::string drag_velocity = "interpolated";  ///< interpolated | cells (coupling::DragVelocity)
@@ -53,7 +53,7 @@ struct CouplingChoices {
     };
     if (void_fraction_key) one_of("void_fraction", c.void_fraction, "kernel", "centre", "divided");
     c.min_void_fraction = cl.get("min_void_fraction", c.min_void_fraction);
-    require_in_range("min_void_fraction", c.min_void_fraction, 0.0, 1.0, {false, false});
+    require_in_range("min_void_fraction", c.min_void_fraction, 1e-3, 1.0, {true, false});  // 1e-3: below, 1/eps overflows the drag
     one_of("drag_response", c.drag_response, "parcel", "held");
     one_of("added_mass", c.added_mass, "full", "fluid");
     one_of("drag_velocity", c.drag_velocity, "interpolated", "cells");

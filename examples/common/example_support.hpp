@@ -78,6 +78,17 @@ int example_main(int argc, char** argv, const char* default_preset, const char* 
   }
 }
 
+/// The end of a --check run, once the parameters are validated and the scene is built:
+/// prints `keys: ...` (every --set key the program reads, for the bad-input sweep) and
+/// returns exit status 0. Nothing has been written.
+inline int parameters_checked(const io::CommandLine& cl) {
+  cl.check_all_used();
+  std::cout << "parameters valid; keys:";
+  for (const auto& k : cl.keys_read()) std::cout << " " << k;
+  std::cout << "\n";
+  return 0;
+}
+
 /// Multiplies every grain's mass and inertia by `factor` and stops it: a large factor (with
 /// gravity off) freezes a bed (the barchan's fixed-bed mode and hold, the bed-load study's
 /// hold), its inverse releases it.

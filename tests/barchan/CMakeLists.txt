@@ -26,6 +26,12 @@ if(TARGET lesdem-barchan)
   add_test(NAME example.barchan.bad_scene
            COMMAND lesdem-barchan --preset smoke --set scene=cfdem --set equations=volume-averaged --out ${_out}_bad --quiet)
   set_tests_properties(example.barchan.bad_scene PROPERTIES LABELS barchan WILL_FAIL TRUE)
+  # Every --set key through the bad-value classes of its row in barchan.keys (--check: validated
+  # and built, nothing run or written); a key without a row fails.
+  add_test(NAME example.barchan.bad_input_sweep
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/common/sweep_keys.sh $<TARGET_FILE:lesdem-barchan>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/barchan.keys --preset smoke)
+  set_tests_properties(example.barchan.bad_input_sweep PROPERTIES LABELS barchan)
   # Fault injection: killed with SIGKILL six times at random moments, resumed each time, the
   # run ends bit-identical to an uninterrupted one.
   add_test(NAME example.barchan.kill_and_resume

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The command line every lesdem example shares:
-//   --preset NAME  --out DIR  --threads N  --set key=value (repeatable)  --quiet  --help
+//   --preset NAME  --out DIR  --threads N  --set key=value (repeatable)  --quiet  --check  --help
 // Parameters given with --set are looked up by the preset code with typed getters; a key
 // nobody asked for is an error (a typo must not silently run the default).
 #pragma once
@@ -22,7 +22,7 @@
 namespace lesdem::io {
 
 /// The shared example command line: `--preset NAME --out DIR --threads N --set key=value
-/// --resume DIR --quiet --help`, with typed getters for the --set values and check_all_used().
+/// --resume DIR --quiet --check --help`, with typed getters for the --set values and check_all_used().
 class CommandLine {
  public:
   /// Parses argv; `default_preset` and `default_out` apply when --preset / --out are absent.
@@ -52,9 +52,10 @@ class CommandLine {
         sets_[kv.substr(0, eq)] = kv.substr(eq + 1);
       } else if (a == "--resume") resume_ = value("--resume");
       else if (a == "--quiet") quiet_ = true;
+      else if (a == "--check") check_ = true;
       else if (a == "--help" || a == "-h") help_ = true;
       else throw Error("command-line option", a,
-                       "--preset NAME, --out DIR, --threads N, --set key=value, --resume DIR, --quiet, --help");
+                       "--preset NAME, --out DIR, --threads N, --set key=value, --resume DIR, --quiet, --check, --help");
     }
   }
 
@@ -71,6 +72,9 @@ class CommandLine {
   bool quiet() const { return quiet_; }
   /// True with --help or -h.
   bool help() const { return help_; }
+  /// True with --check: validate every parameter and build the scene, then stop before the
+  /// first step, writing nothing (the bad-input sweep runs every key through this).
+  bool check() const { return check_; }
 
   /// Typed lookup of a --set value, or fallback when absent. Throws on text that is not one
   /// whole number and on "nan" (no parameter takes NaN); "inf" is read, for the ranged
@@ -151,6 +155,9 @@ class CommandLine {
         throw Error("--set key", kv.first, "one of: " + known);
       }
   }
+  /// Every key a getter has looked up so far (given or not), sorted: after the preset is
+  /// built, the program's whole --set vocabulary.
+  const std::set<std::string>& keys_read() const { return used_; }
   /// Every --set key=value given, sorted by key.
   const std::map<std::string, std::string>& sets() const { return sets_; }
 
@@ -164,14 +171,16 @@ class CommandLine {
          "  --out DIR        output directory (summary.json, CSV, VTK, PNG)\n"
          "  --threads N      OpenMP threads\n"
          "  --set key=value  override any preset parameter (listed in summary.json)\n"
-         "  --quiet          no progress output\n  --help           this text\n";
+         "  --quiet          no progress output\n"
+         "  --check          validate the parameters and build the scene, then stop (writes nothing)\n"
+         "  --help           this text\n";
     return s;
   }
 
  private:
   std::string program_, preset_, out_, resume_;
   int threads_ = 0;
-  bool quiet_ = false, help_ = false;
+  bool quiet_ = false, help_ = false, check_ = false;
   std::map<std::string, std::string> sets_;
   mutable std::set<std::string> used_;
 };
