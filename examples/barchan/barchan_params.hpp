@@ -4,7 +4,6 @@
 // check that a run resumes with the scene it ran with.
 #pragma once
 #include <cmath>
-#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "lesdem/io/command_line.hpp"
 #include "lesdem/io/json.hpp"
 #include "coupling_choices.hpp"
+#include "key_ranges.hpp"
 
 #ifndef LESDEM_FLOW_SEED_DIR
 #define LESDEM_FLOW_SEED_DIR "data/flow_seeds"
@@ -140,36 +140,29 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
     throw lesdem::Error("--preset", p.preset, names);
   }
   p.full_spinup = p.t_spinup, p.full_pour = p.t_pour, p.full_tc = p.expected_tc;
-  // Every key read with the range it accepts (the preset's value is checked too); the
-  // bounds beyond the physical ones refuse the absurd (a 1e-300 m bin, a 1e300 s phase).
-  constexpr double big = std::numeric_limits<double>::max();
-  constexpr lesdem::Bounds open_low{false, true};
-  auto D = [&](const char* k, double& v, double lo, double hi, lesdem::Bounds b = {}) { v = cl.get(k, v, lo, hi, b); };
-  auto I = [&](const char* k, int& v, int lo, int hi) { v = cl.get_int(k, v, lo, hi); };
-  auto unset_or = [&](const char* k, double& v, double hi) {  // < 0: not set (a default applies)
-    v = cl.get(k, v);
-    if (!(v < 0 && std::isfinite(v)) && !(v >= 0 && v <= hi))
-      throw lesdem::Error(k, lesdem::detail::to_text(v), "< 0 (not set) or [0, " + lesdem::detail::to_text(hi) + "]");
-  };
-  D("lx", p.lx, 1e-4, 100.0), D("ly", p.ly, 1e-4, 100.0), D("lz", p.lz, 1e-4, 100.0);
-  I("nx", p.nx, 1, 4096), I("ny", p.ny, 1, 4096), I("nz", p.nz, 1, 4096);
-  D("expansion_ratio", p.expansion_ratio, 0.0, big), D("first_cell", p.first_cell, 0.0, big);
-  D("u_bulk", p.u_bulk, 0.0, 100.0), D("u_tau_guess", p.u_tau_guess, 0.0, 10.0, open_low);
-  D("cw", p.cw, 0.0, big), D("cfl", p.cfl, 1e-3, big), D("max_fluid_dt", p.max_fluid_dt, 1e-9, big);
-  D("rolling", p.rolling, 0.0, 10.0), D("friction", p.friction, 0.0, 10.0);
-  unset_or("wall_friction", p.wall_friction, 10.0), unset_or("wall_rolling", p.wall_rolling, 10.0);
-  unset_or("pour_wall_friction", p.pour_wall_friction, 10.0);
-  D("restitution", p.restitution, 0.0, big), D("youngs", p.youngs, 1.0, 1e13);
-  D("d_spread", p.d_spread, 0.0, 0.5, {true, false}), D("dem_dt", p.dem_dt, 1e-10, 1e-2);
-  D("pile_radius", p.pile_radius, 1e-4, 100.0), D("pile_x", p.pile_x, 0.0, big, open_low), D("pour_packing", p.pour_packing, 0.05, 0.5);
-  constexpr double t_max = 1e5;  // s: no phase of a laboratory dune lasts longer
-  D("t_pour", p.t_pour, 0.0, t_max), D("t_hold", p.t_hold, 0.0, t_max), D("t_spinup", p.t_spinup, 0.0, t_max);
-  D("t_end", p.t_end, 0.0, t_max, open_low);
-  D("frame_dt", p.frame_dt, 1e-6, big), D("flux_interval", p.flux_interval, 1e-6, big), D("vtk_dt", p.vtk_dt, 1e-6, big);
-  D("vtk_fluid_dt", p.vtk_fluid_dt, 1e-6, big), D("bed_bin", p.bed_bin, 1e-5, 1.0), D("threshold", p.threshold, 0.0, 1.0, open_low);
-  D("checkpoint_minutes", p.checkpoint_minutes, 0.0, big), D("max_wall_minutes", p.max_wall_minutes, 0.0, big);
-  D("expected_tc", p.expected_tc, 0.0, big, open_low), D("fixed_bed", p.fixed_bed, 0.0, t_max);
-  D("fixed_bed_mass", p.fixed_bed_mass, 1.0, 1e12);
+  // Every key read with the range it accepts (examples/common/key_ranges.hpp; the preset's
+  // value is checked too).
+  namespace kr = lesdem::examples::key_range;
+  auto D = [&](const char* k, double& v, const lesdem::examples::KeyRange& r) { lesdem::examples::read_key(cl, k, v, r); };
+  auto I = [&](const char* k, int& v) { lesdem::examples::read_key(cl, k, v, 1, 4096); };
+  auto U = [&](const char* k, double& v) { lesdem::examples::read_unset_or(cl, k, v, kr::coefficient.hi); };
+  D("lx", p.lx, kr::length), D("ly", p.ly, kr::length), D("lz", p.lz, kr::length), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz);
+  D("expansion_ratio", p.expansion_ratio, kr::non_negative), D("first_cell", p.first_cell, kr::non_negative);
+  D("u_bulk", p.u_bulk, kr::bulk_velocity), D("u_tau_guess", p.u_tau_guess, kr::friction_velocity);
+  D("cw", p.cw, kr::non_negative), D("cfl", p.cfl, kr::cfl), D("max_fluid_dt", p.max_fluid_dt, kr::fluid_step);
+  D("rolling", p.rolling, kr::coefficient), D("friction", p.friction, kr::coefficient);
+  U("wall_friction", p.wall_friction), U("wall_rolling", p.wall_rolling), U("pour_wall_friction", p.pour_wall_friction);
+  D("restitution", p.restitution, kr::positive), D("youngs", p.youngs, kr::youngs_modulus);
+  D("d_spread", p.d_spread, {0.0, 0.5, {true, false}}), D("dem_dt", p.dem_dt, kr::dem_step);
+  D("pile_radius", p.pile_radius, kr::length), D("pile_x", p.pile_x, kr::positive), D("pour_packing", p.pour_packing, kr::fill_packing);
+  D("t_pour", p.t_pour, kr::duration), D("t_hold", p.t_hold, kr::duration), D("t_spinup", p.t_spinup, kr::duration);
+  D("t_end", p.t_end, kr::positive_duration), D("t_after_seed", p.t_after_seed, kr::positive_duration);
+  D("frame_dt", p.frame_dt, kr::output_interval), D("flux_interval", p.flux_interval, kr::output_interval);
+  D("vtk_dt", p.vtk_dt, kr::output_interval), D("vtk_fluid_dt", p.vtk_fluid_dt, kr::output_interval);
+  D("bed_bin", p.bed_bin, {1e-5, 1.0}), D("threshold", p.threshold, {0.0, 1.0, {false, true}});
+  D("checkpoint_minutes", p.checkpoint_minutes, kr::non_negative), D("max_wall_minutes", p.max_wall_minutes, kr::non_negative);
+  D("expected_tc", p.expected_tc, kr::positive), D("fixed_bed", p.fixed_bed, kr::duration);
+  D("fixed_bed_mass", p.fixed_bed_mass, {1.0, 1e12});
   p.grains = cl.get_int("grains", p.grains, 1LL, 10'000'000LL);
   p.seed = cl.get_int("seed", p.seed);
   p.recirculate = cl.get_int("recirculate", p.recirculate ? 1 : 0, 0, 1) != 0;
@@ -177,7 +170,6 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
   p.spinup_seed = cl.get_string("spinup_seed", p.spinup_seed);
   if (p.spinup_seed == "none") p.spinup_seed.clear();
   p.write_seed = cl.get_string("write_seed", p.write_seed);
-  D("t_after_seed", p.t_after_seed, 0.0, t_max, open_low);
   p.equations = cl.get_string("equations", p.equations);
   if (p.equations != "incompressible" && p.equations != "volume-averaged")
     throw lesdem::Error("--set equations", p.equations, "incompressible, volume-averaged");

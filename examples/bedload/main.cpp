@@ -19,6 +19,7 @@
 #include "lesdem/analysis/bed_load.hpp"
 #include "coupling_choices.hpp"
 #include "example_support.hpp"
+#include "key_ranges.hpp"
 #include "phases.hpp"
 
 namespace fs = std::filesystem;
@@ -80,24 +81,24 @@ Params make_preset(const ld::io::CommandLine& cl) {
   }
   p.choice = ld::examples::CouplingChoices::read(cl, true);
   if (p.choice.scene == "cfdem") p.rolling = 0.0;  // LIGGGHTS' default, and the paper's input: none
-  auto D = [&](const char* k, double& v) { v = cl.get(k, v); };
-  auto I = [&](const char* k, int& v) { v = static_cast<int>(cl.get_int(k, v)); };
-  D("lx", p.lx), D("ly", p.ly), D("lz", p.lz), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz), D("first_cell", p.first_cell);
-  D("u_bulk", p.u_bulk), D("u_tau_guess", p.u_tau_guess), D("cw", p.cw), D("cfl", p.cfl), D("max_fluid_dt", p.max_fluid_dt);
-  D("rolling", p.rolling), D("friction", p.friction), D("restitution", p.restitution), D("youngs", p.youngs);
-  D("dem_dt", p.dem_dt), D("bed_depth", p.bed_depth), D("pour_packing", p.pour_packing);
-  D("t_pour", p.t_pour), D("t_hold", p.t_hold), D("t_run", p.t_run), D("t_skip", p.t_skip), D("frame_dt", p.frame_dt);
+  namespace kr = ex::key_range;  // every key read with the range it accepts
+  auto D = [&](const char* k, double& v, const ex::KeyRange& r) { ex::read_key(cl, k, v, r); };
+  auto I = [&](const char* k, int& v) { ex::read_key(cl, k, v, 1, 4096); };
+  D("lx", p.lx, kr::length), D("ly", p.ly, kr::length), D("lz", p.lz, kr::length), I("nx", p.nx), I("ny", p.ny), I("nz", p.nz);
+  D("first_cell", p.first_cell, kr::positive), D("u_bulk", p.u_bulk, kr::bulk_velocity), D("u_tau_guess", p.u_tau_guess, kr::friction_velocity);
+  D("cw", p.cw, kr::non_negative), D("cfl", p.cfl, kr::cfl), D("max_fluid_dt", p.max_fluid_dt, kr::fluid_step);
+  D("rolling", p.rolling, kr::coefficient), D("friction", p.friction, kr::coefficient), D("restitution", p.restitution, kr::positive);
+  D("youngs", p.youngs, kr::youngs_modulus), D("dem_dt", p.dem_dt, kr::dem_step), D("bed_depth", p.bed_depth, kr::positive);
+  D("pour_packing", p.pour_packing, kr::fill_packing), D("t_pour", p.t_pour, kr::duration), D("t_hold", p.t_hold, kr::duration);
+  D("t_run", p.t_run, kr::positive_duration), D("t_skip", p.t_skip, kr::non_negative), D("frame_dt", p.frame_dt, kr::output_interval);
   p.seed = cl.get_int("seed", p.seed);
   p.forces = cl.get_string("forces", p.forces);
   if (p.forces != "paper" && p.forces != "paper+lift") throw ld::Error("--set forces", p.forces, "paper, paper+lift");
   if (p.forces == "paper+lift" && p.choice.void_fraction != "kernel")
     throw ld::Error("--set void_fraction", p.choice.void_fraction, "kernel (with forces=paper+lift)");
-  ld::require_positive("lx", p.lx), ld::require_positive("lz", p.lz), ld::require_positive("u_bulk", p.u_bulk);
   ld::require_in_range("bed_depth", p.bed_depth, 2.0 * p.d, 0.4 * p.ly);
-  ld::require_in_range("pour_packing", p.pour_packing, 0.05, 0.5);
-  ld::require_non_negative("t_pour", p.t_pour), ld::require_non_negative("t_hold", p.t_hold);
-  ld::require_positive("t_run", p.t_run), ld::require_positive("frame_dt", p.frame_dt);
-  ld::require_in_range("t_skip", p.t_skip, 0.0, p.t_run, {true, false});
+  if (!(p.t_skip < p.t_run))  // the transient skipped must leave some of the run to average
+    throw ld::Error("t_skip, t_run", ld::detail::to_text(p.t_skip) + ", " + ld::detail::to_text(p.t_run), "t_skip < t_run");
   return p;
 }
 
@@ -150,7 +151,6 @@ template <class Sim>
 int run(const ld::io::CommandLine& cl, const Params& p) {
   const double wall0 = ld::wall_seconds();
   const fs::path out = cl.out();
-  fs::create_directories(out);
   const bool quiet = cl.quiet();
   const ld::ProgressOptions popt{quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic};
   const double s = p.rho_p / p.rho_f, g0 = ld::constants::standard_gravity;
@@ -165,7 +165,9 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
 
   // 1. The bed: a random fill of the layer, settled in still water.
   const double vp = std::numbers::pi * p.d * p.d * p.d / 6.0;
-  const auto n_grains = static_cast<std::size_t>(std::lround(0.6 * p.lx * p.lz * p.bed_depth / vp));
+  const double n_bed = 0.6 * p.lx * p.lz * p.bed_depth / vp;
+  if (n_bed > 1e7) throw ld::Error("bed_depth", ld::detail::to_text(p.bed_depth), "a bed of at most 1e7 grains in lx x lz");
+  const auto n_grains = static_cast<std::size_t>(std::lround(n_bed));
   const double h_fill = std::min(p.bed_depth * 0.6 / p.pour_packing, 0.8 * p.ly);
   const auto spheres = ld::dem::insertion::random_fill(
       ld::dem::insertion::Box{ld::Vec3::Zero(), ld::Vec3(p.lx, h_fill, p.lz)}, n_grains,
@@ -173,6 +175,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   if (spheres.size() < n_grains)
     throw ld::Error("pour_packing", ld::detail::to_text(p.pour_packing), "a fill the random insertion reaches (lower it)");
   for (const auto& sp : spheres) grains.add_grain(sp.centre, sp.radius, p.rho_p);
+  if (cl.check()) return ex::parameters_checked(cl);  // --check: the scene built and filled, nothing run or written
+  fs::create_directories(out);
   ex::run_phase(sim, p.t_pour, p.preset + " pour", popt, [&](Sim&) { return "max speed " + std::to_string(grains.max_speed()) + " m/s" + rebuilds(grains); });
   const auto& pa = grains.particles();
   const std::size_t n = pa.size();

@@ -29,6 +29,11 @@ if(TARGET lesdem-bedload)
                        example.bedload.outputs_centre PROPERTIES LABELS bedload)
   set_tests_properties(example.bedload.outputs_cfdem PROPERTIES DEPENDS example.bedload.smoke_cfdem)
   set_tests_properties(example.bedload.outputs_centre PROPERTIES DEPENDS example.bedload.smoke_centre)
+  # Every --set key through the bad-value classes of its row in bedload.keys (--check).
+  add_test(NAME example.bedload.bad_input_sweep
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/common/sweep_keys.sh $<TARGET_FILE:lesdem-bedload>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bedload.keys --preset smoke)
+  set_tests_properties(example.bedload.bad_input_sweep PROPERTIES LABELS bedload)
   add_test(NAME example.bedload.bad_scene COMMAND lesdem-bedload --preset smoke --set scene=cfd --out ${_out}_bad --quiet)
   set_tests_properties(example.bedload.bad_scene PROPERTIES LABELS bedload WILL_FAIL TRUE)
   add_test(NAME example.bedload.bad_forces COMMAND lesdem-bedload --preset smoke --set forces=lift --out ${_out}_bad --quiet)
