@@ -2,7 +2,7 @@
 # Analysis area: the io archive/VTK writers and the dune analysis (bed height, geometry,
 # tracking, fluxes, horn-grain statistics). Two translation units keep the compile lean.
 lesdem_add_test_area(lesdem_tests_analysis analysis
-  test_io_files.cpp test_dune_analysis.cpp test_bed_load.cpp test_grain_measures.cpp)
+  test_io_files.cpp test_dune_analysis.cpp test_bed_load.cpp test_grain_measures.cpp test_parameter_sweep.cpp)
 
 # The Python plotting helpers read the C++ side's VTK output back exactly and draw every
 # kind of plot (skipped with a message when matplotlib is missing).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -36,12 +37,20 @@ struct BedGrid {
   double z(std::size_t k) const { return z0 + (static_cast<double>(k) + 0.5) * dz; }
   /// Flat index: x fastest (VTK order), h[i + nx * k].
   std::size_t index(std::size_t i, std::size_t k) const { return i + nx * k; }
-  /// Throws lesdem::Error unless dx, dz > 0 and nx, nz >= 1.
+  /// The most bins a grid may hold (a bound on what a map allocates).
+  static constexpr double max_bins = 1e8;
+  /// Throws lesdem::Error unless x0, z0 are finite, dx, dz > 0 and 1 <= nx, nz with
+  /// nx nz <= max_bins.
   void validate() const {
+    require_finite("bed grid x0", x0);
+    require_finite("bed grid z0", z0);
     require_positive("bed grid dx", dx);
     require_positive("bed grid dz", dz);
     require_at_least("bed grid nx", static_cast<long long>(nx), 1);
     require_at_least("bed grid nz", static_cast<long long>(nz), 1);
+    if (!(static_cast<double>(nx) * static_cast<double>(nz) <= max_bins))
+      throw Error(nx >= nz ? "bed grid nx" : "bed grid nz", std::to_string(std::max(nx, nz)),
+                  "nx nz <= 1e8 bins (given " + std::to_string(nx) + " x " + std::to_string(nz) + ")");
   }
 };
 

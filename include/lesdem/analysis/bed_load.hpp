@@ -29,7 +29,7 @@ struct SolidFractionProfile {
   /// \param dy_ sample spacing, m (> 0)
   /// \param n number of samples
   SolidFractionProfile(std::span<const double> xyz, std::span<const double> radius, double area, double dy_, std::size_t n)
-      : dy(dy_), phi(n, 0.0) {
+      : dy(dy_), phi(checked_samples(n), 0.0) {
     require_positive("SolidFractionProfile area", area);
     require_positive("SolidFractionProfile dy", dy_);
     if (xyz.size() != 3 * radius.size())
@@ -45,6 +45,11 @@ struct SolidFractionProfile {
     }
   }
   double y(std::size_t k) const { return (static_cast<double>(k) + 0.5) * dy; }  ///< sample height, m
+  /// n, checked before anything is allocated: at most 1e8 samples.
+  static std::size_t checked_samples(std::size_t n) {
+    if (n > 100000000) throw Error("SolidFractionProfile n", std::to_string(n), "<= 1e8 samples");
+    return n;
+  }
 
   /// Mean phi over [y_lo, y_hi] (the bed's bulk packing between two heights).
   double mean(double y_lo, double y_hi) const {

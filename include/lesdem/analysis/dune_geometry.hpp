@@ -109,6 +109,7 @@ struct DuneGeometry {
 /// Measures the dune on `map` (see DuneGeometry for every definition).
 inline DuneGeometry measure_dune(const BedHeightMap& map, const DuneOptions& opt = {}) {
   require_positive("dune threshold height", opt.threshold);
+  require_finite("dune horn_min_length", opt.horn_min_length);
   const BedGrid& g = map.grid();
   const std::size_t nx = g.nx, nz = g.nz, n = nx * nz;
   const double thr = opt.threshold;

@@ -49,11 +49,18 @@ class PlaneFluxCounter {
   PlaneFluxCounter(std::vector<double> planes, double interval, double t0 = 0.0)
       : planes_(std::move(planes)), interval_(interval), t0_(t0) {
     require_positive("flux counting interval", interval);
+    require_finite("flux counter t0", t0);
     if (planes_.empty()) throw Error("flux planes", "(none)", "at least one x position");
+    for (double x : planes_) require_finite("flux plane x", x);
   }
 
-  /// Grains that vanish crossed every plane up to this outlet position (m); default none.
-  void set_outlet(double x_outlet) { outlet_ = x_outlet; }
+  /// Grains that vanish crossed every plane up to this outlet position (m; +inf, the
+  /// default, = none); throws lesdem::Error for NaN or -inf.
+  void set_outlet(double x_outlet) {
+    if (std::isnan(x_outlet) || x_outlet == -std::numeric_limits<double>::infinity())
+      throw Error("flux counter outlet", lesdem::detail::to_text(x_outlet), "a position, m, or +inf (none)");
+    outlet_ = x_outlet;
+  }
 
   /// Grains are periodic in x with this period (m, > 0): x moves by the minimum image and a
   /// plane x_p is also crossed at x_p +- period. Default none (x bounded).

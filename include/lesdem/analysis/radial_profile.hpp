@@ -4,6 +4,7 @@
 #pragma once
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "lesdem/analysis/bed_height_map.hpp"
@@ -16,6 +17,10 @@ namespace lesdem::analysis {
 /// periodic images. dr in m (> 0).
 inline std::vector<double> radial_profile(const BedHeightMap& map, double x_axis, double z_axis, double dr, std::size_t rings) {
   require_positive("radial_profile dr", dr);
+  require_finite("radial_profile x_axis", x_axis);
+  require_finite("radial_profile z_axis", z_axis);
+  // rings beyond the map's extent are empty: at most one per bin of the longer diagonal
+  if (rings > 100000000) throw Error("radial_profile rings", std::to_string(rings), "<= 1e8");
   const BedGrid& g = map.grid();
   std::vector<double> sum(rings, 0.0), count(rings, 0.0);
   for (std::size_t k = 0; k < g.nz; ++k)

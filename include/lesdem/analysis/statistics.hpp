@@ -106,6 +106,9 @@ struct KdeOptions {
 /// `at`. Integrates to 1 over the real line (over [lower_bound, inf) when reflected).
 inline std::vector<double> gaussian_kde(std::span<const double> samples, std::span<const double> at,
                                         const KdeOptions& opt = {}) {
+  require_unset_or_non_negative("kde bandwidth", opt.bandwidth);  // <= 0: normal reference
+  if (std::isnan(opt.lower_bound) || opt.lower_bound == std::numeric_limits<double>::infinity())
+    throw Error("kde lower_bound", lesdem::detail::to_text(opt.lower_bound), "a bound, or -inf (none)");
   std::vector<double> f(at.size(), 0.0);
   if (samples.empty()) return f;
   double h = opt.bandwidth > 0.0 ? opt.bandwidth : normal_reference_bandwidth(samples);
@@ -162,7 +165,10 @@ struct Histogram {
 };
 inline Histogram histogram(std::span<const double> samples, double lo, double hi, std::size_t bins) {
   if (!(hi > lo)) throw Error("histogram range", std::to_string(lo) + " .. " + std::to_string(hi), "hi > lo");
+  require_finite("histogram range", lo);
+  require_finite("histogram range", hi);
   require_at_least("histogram bins", static_cast<long long>(bins), 1);
+  if (bins > 100000000) throw Error("histogram bins", std::to_string(bins), "[1, 1e8]");
   Histogram hg;
   hg.lo = lo, hg.hi = hi;
   const double w = (hi - lo) / static_cast<double>(bins);

@@ -8,6 +8,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "lesdem/core/error.hpp"
 #include "lesdem/core/timer.hpp"
 
 namespace lesdem {
@@ -39,6 +40,11 @@ class ProgressReporter {
   ProgressReporter(std::ostream& out, double t_start, double t_end, std::string phase,
                    Options opt = {})
       : out_(&out), t0_(t_start), t1_(t_end), phase_(std::move(phase)), opt_(opt) {
+    if (opt_.mode != ProgressMode::automatic && opt_.mode != ProgressMode::terminal && opt_.mode != ProgressMode::plain &&
+        opt_.mode != ProgressMode::quiet)
+      throw Error("progress.mode", std::to_string(static_cast<int>(opt_.mode)), "automatic (0), terminal (1), plain (2), quiet (3)");
+    require_non_negative("progress.terminal_interval_s", opt_.terminal_interval_s);  // 0 = every update
+    require_non_negative("progress.plain_interval_s", opt_.plain_interval_s);
     if (opt_.mode == ProgressMode::automatic)
       opt_.mode = (&out == &std::cerr && ::isatty(2)) || (&out == &std::cout && ::isatty(1))
                       ? ProgressMode::terminal

@@ -145,6 +145,8 @@ class CoupledStepper {
     if constexpr (has_fluid && has_grains)
       if (cfg_.fluid_dt > 0 && cfg_.fluid_dt < cfg_.dem_dt * (1 - 1e-12))
         throw Error("stepper.fluid_dt / dem_dt (sub-cycling ratio)", lesdem::detail::to_text(cfg_.fluid_dt / cfg_.dem_dt), ">= 1");
+    if constexpr (has_fluid && has_grains)
+      if (cfg_.fluid_dt > 0) require_substeps(cfg_.fluid_dt);
   }
   CoupledStepper(const CoupledStepper&) = delete;  // the engine refers to its parts
   CoupledStepper& operator=(const CoupledStepper&) = delete;
@@ -174,7 +176,10 @@ class CoupledStepper {
       return cfg_.dem_dt;
     } else {
       double dt = cfg_.fluid_dt > 0 ? cfg_.fluid_dt : std::min(fluid_.stable_dt(cfg_.cfl), cfg_.max_fluid_dt);
-      if constexpr (has_grains) dt = std::max(1, static_cast<int>(std::floor(dt / cfg_.dem_dt * (1 + 1e-12)))) * cfg_.dem_dt;
+      if constexpr (has_grains) {
+        require_substeps(dt);  // before the count is cast to int
+        dt = std::max(1, static_cast<int>(std::floor(dt / cfg_.dem_dt * (1 + 1e-12)))) * cfg_.dem_dt;
+      }
       return dt;
     }
   }
@@ -267,6 +272,14 @@ class CoupledStepper {
   }
 
  private:
+  /// The most DEM sub-steps per fluid step (their count is an int; more than this is a
+  /// DEM step far too small for the fluid step, not a scene).
+  static constexpr double max_substeps = 1e7;
+  void require_substeps(double dt) const {
+    if (!(dt / cfg_.dem_dt <= max_substeps))
+      throw Error("stepper.fluid_dt / dem_dt (sub-cycling ratio)", lesdem::detail::to_text(dt / cfg_.dem_dt),
+                  "<= 1e7 DEM sub-steps per fluid step");
+  }
   engine_type make_engine(const Coupling& c) {
     if constexpr (has_coupling) return engine_type(c, fluid_, grains_);
     else return engine_type{};

@@ -40,12 +40,14 @@ struct Every {
 template <class F>
 Every<F> every(double interval, F f, double first = 0.0) {
   require_positive("every.interval", interval);
+  require_finite("every.first", first);
   return Every<F>{interval, std::move(f), first};
 }
 
 /// Steps sim until t_end; observers are called after every step, in order.
 template <class Sim, class OnStop, class... Observers>
 RunResult run(Sim& sim, double t_end, OnStop&& on_stop, Observers&&... obs) {
+  require_finite("run t_end", t_end);  // NaN would end at once, +inf never
   RunResult r;
   try {
     while (sim.time() < t_end - 1e-12 * std::max(1.0, std::abs(t_end))) {

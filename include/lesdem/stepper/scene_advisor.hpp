@@ -83,6 +83,10 @@ inline SceneAdvice advise(const SceneDescription& sc) {
   require_positive("viscosity", sc.viscosity);
   require_non_negative("gravity", sc.gravity);
   require_non_negative("friction_velocity", sc.friction_velocity);
+  require_non_negative("min_cell_size", sc.min_cell_size);  // 0 = not known
+  require_non_negative("max_cell_size", sc.max_cell_size);
+  require_non_negative("fluid_dt", sc.fluid_dt);
+  require_non_negative("dem_dt", sc.dem_dt);
   SceneAdvice a;
   const double d = sc.grain_diameter, s = sc.grain_density / sc.fluid_density;
   const double rg = (s - 1.0) * sc.gravity;  // reduced gravity

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "lesdem/core/error.hpp"
 #include "lesdem/coupling/drag/drag_closure.hpp"
 
 namespace lesdem::coupling::drag {
@@ -30,6 +31,11 @@ struct KochHill {
   /// Solid fraction at which F0 switches from the dilute fit to the dense (Carman-like)
   /// form; dimensionless, default 0.4 (Hill, Koch & Ladd), meaningful in (0, 0.6).
   double dense_solid_fraction = 0.4;
+  /// A copy after checking dense_solid_fraction in (0, 0.6) (throws lesdem::Error).
+  KochHill validated() const {
+    require_in_range("drag::KochHill.dense_solid_fraction", dense_solid_fraction, 0.0, 0.6, {false, false});
+    return *this;
+  }
 
   /// Drag coefficient K (kg/s) of one grain, finite at zero slip.
   double coefficient(const DragInput& in) const {

@@ -22,8 +22,12 @@ double terminal_velocity(const Closure& closure, double d, double rho_p, double 
   require_positive("viscosity", nu);
   require_positive("gravity", g);
   require_in_range("terminal_velocity eps", eps, 0.0, 1.0, {false, true});
-  if (!(rho_p > rho_f)) throw Error("grain density", lesdem::detail::to_text(rho_p), "> fluid density (a settling grain)");
+  if (!(rho_p > rho_f) || !std::isfinite(rho_p))
+    throw Error("grain density", lesdem::detail::to_text(rho_p), "> fluid density (a settling grain), finite");
+  if constexpr (requires { closure.validated(); }) (void)closure.validated();
   const double weight = (rho_p - rho_f) * detail::sphere_volume(d) * g;
+  if (!std::isfinite(weight))
+    throw Error("terminal velocity: submerged weight (rho_p - rho_f) V g", lesdem::detail::to_text(weight), "finite (N)");
   auto excess = [&](double w) {
     return closure.coefficient({d, eps, w, rho_f, rho_f * nu}) * w - weight;
   };

@@ -3,6 +3,8 @@
 // grain side (so a response time far below the step stays stable) and returned to the
 // fluid as the exact impulse the grain received.
 #pragma once
+#include <concepts>
+
 #include "lesdem/coupling/drag/drag_closure.hpp"
 #include "lesdem/coupling/force/fluid_force.hpp"
 
@@ -24,6 +26,13 @@ struct Drag {
   using closure_type = Closure;  ///< the drag closure
   static constexpr bool returns_to_fluid = true;  ///< the impulse the grain received goes back to the fluid
   Closure closure{};  ///< closure and its parameters
+  /// A copy with the closure's parameters validated (closures with a validated() member;
+  /// throws lesdem::Error naming the bad parameter).
+  Drag validated() const {
+    Drag d = *this;
+    if constexpr (requires { { closure.validated() } -> std::same_as<Closure>; }) d.closure = closure.validated();
+    return d;
+  }
   /// Adds K(d, eps, |u_f - v|, rho_f, mu) to the implicit drag coefficient.
   void contribute(const FluidSample& f, const GrainSample& g, GrainForcing& out) const {
     const double slip = (f.velocity - g.velocity).norm();
