@@ -24,6 +24,7 @@
 #include "horn_grains.hpp"
 #include "phases.hpp"
 #include "run_record.hpp"
+#include "spinup.hpp"
 
 namespace lesdem::examples::barchan {
 
@@ -44,6 +45,23 @@ void fill_pile(Grains& grains, const Params& p, bool quiet) {
   }
   for (const auto& s : spheres) grains.add_grain(s.centre, s.radius, p.rho_p);
   if (!quiet) std::cerr << "lesdem-barchan: " << grains.size() << " grains in a cone fill " << cone.height * 1e3 << " mm high\n";
+}
+
+/// The spin-up of the preset's channel into `file` (a given spinup_from is reused as it is).
+inline SpinupOptions spinup_options(const Params& p, const std::filesystem::path& file, const ProgressOptions& popt) {
+  return SpinupOptions{.file = file, .file_given = !p.spinup_from.empty(), .t_end = p.t_spinup, .u_bulk = p.u_bulk,
+                       .u_tau_guess = p.u_tau_guess, .seed = static_cast<std::uint64_t>(p.seed), .cfl = p.cfl,
+                       .max_fluid_dt = p.max_fluid_dt, .checkpoint_minutes = p.checkpoint_minutes, .seed_file = p.spinup_seed,
+                       .t_after_seed = p.t_after_seed, .label = p.preset, .progress = popt};
+}
+
+/// The measurements of the coupled run: the bed map, the dune's footprint threshold, and four
+/// flux planes across the pile (upstream half radius, centre, downstream half and one radius).
+inline StudyOptions study_options(const Params& p) {
+  StudyOptions so{.bed = bed_grid(p.lx, p.lz, p.bed_bin), .threshold = p.threshold, .bed_bin = p.bed_bin, .planes = {},
+                  .flux_interval = p.flux_interval, .lx = p.recirculate ? p.lx : 0.0, .lx_outlet = p.lx};
+  for (double f : {-0.5, 0.0, 0.5, 1.0}) so.planes.push_back(p.pile_x + f * p.pile_radius);
+  return so;
 }
 
 /// A run resumed into another directory takes its pile and (when it has one) its spin-up along.

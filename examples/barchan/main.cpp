@@ -85,8 +85,6 @@ Grains make_grains(const Params& p) {
   return Grains(law, cfg, ld::dem::rolling::ConstantTorque{p.rolling, p.wall_rolling});
 }
 
-std::string fmt(double v, const char* f = "%.4g") { return bx::detail::num(v, f); }
-
 // The coupled scene, its fluid at rest (flow rate held at 0) for the pour.
 template <class Scene>
 Scene make_scene(const Params& p) {
@@ -119,13 +117,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   ex::SpinupResult spin;
   spin.file = p.spinup_from.empty() ? (resuming ? resume_dir : out) / "spinup.bin" : fs::path(p.spinup_from);
   if (!resuming)
-    spin = ex::spin_up([&] { return make_fluid(p, p.u_bulk); },
-                       ex::SpinupOptions{.file = spin.file, .file_given = !p.spinup_from.empty(), .t_end = p.t_spinup,
-                                         .u_bulk = p.u_bulk, .u_tau_guess = p.u_tau_guess, .seed = static_cast<std::uint64_t>(p.seed),
-                                         .cfl = p.cfl, .max_fluid_dt = p.max_fluid_dt, .checkpoint_minutes = p.checkpoint_minutes,
-                                         .seed_file = p.spinup_seed, .t_after_seed = p.t_after_seed,
-                                         .label = p.preset, .progress = popt},
-                       std::cerr, quiet);
+    spin = ex::spin_up([&] { return make_fluid(p, p.u_bulk); }, bx::spinup_options(p, spin.file, popt), std::cerr, quiet);
   if (!resuming && !p.write_seed.empty()) ex::write_seed_of(spin.file, p.write_seed, [&] { return make_fluid(p, p.u_bulk); }, std::cerr, quiet);
 
   // The coupled scene; a resumed run restores it and the run's record from its state.bin.
@@ -152,9 +144,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   }
 
   // The measurements: the settled pile (also on resume), then the study of the coupled run.
-  bx::StudyOptions so{.bed = ex::bed_grid(p.lx, p.lz, p.bed_bin), .threshold = p.threshold, .bed_bin = p.bed_bin, .planes = {},
-                      .flux_interval = p.flux_interval, .lx = p.recirculate ? p.lx : 0.0, .lx_outlet = p.lx};
-  for (double f : {-0.5, 0.0, 0.5, 1.0}) so.planes.push_back(p.pile_x + f * p.pile_radius);
+  const bx::StudyOptions so = bx::study_options(p);
   ld::analysis::BedHeightMap pile_map(so.bed);
   const bx::InitialPile pile = bx::read_initial_pile(pile_file, pile_map, ld::analysis::DuneOptions{.threshold = p.threshold}, p.pile_radius, out);
   bx::DuneStudy study(so, pile.ids, std::max<std::size_t>(grains.particles().next_global_id(), pile.ids.size()) + 1);
@@ -189,20 +179,12 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     const double steps_s = (rec.steps_coupled - steps_at_start) / std::max(1e-9, ld::wall_seconds() - session_wall0);
     std::string cg;
     if constexpr (Scene::fluid_type::volume_averaged) cg = "  cg " + std::to_string(s.fluid().pressure_iterations());
-    progress.update(t_rel(s), s.steps(), "t/t_c = " + fmt(t_rel(s) / tc_est, "%.3f") + "  " + fmt(steps_s, "%.3g") + " steps/s  grains " +
+    progress.update(t_rel(s), s.steps(), "t/t_c = " + bx::detail::num(t_rel(s) / tc_est, "%.3f") + "  " + bx::detail::num(steps_s) + " steps/s  grains " +
                                              std::to_string(grains.size()) + "  rebuilds " + std::to_string(grains.rebuild_count()) + cg);
   };
   auto save_state = [&] {  // the whole scene, the measurements and the run's record
     rec.next_frame = frames.next, rec.next_vtk = vtk.next, rec.next_vtk_fluid = vtk_fluid.next;
     bx::save_run_state(state_file, p, sim, study, rec, coupled_wall());
-  };
-  double next_ckpt = session_wall0 + 60.0 * (p.checkpoint_minutes > 0 ? p.checkpoint_minutes : 1e12);
-  auto checkpoints = [&](Scene&) {
-    if (ld::wall_seconds() > next_ckpt) save_state(), next_ckpt += 60.0 * p.checkpoint_minutes;
-  };
-  auto wall_limit = [&](Scene&) {
-    if (p.max_wall_minutes > 0 && ld::wall_seconds() - wall_start > 60.0 * p.max_wall_minutes)
-      throw ld::RunStopped("max_wall_minutes = " + fmt(p.max_wall_minutes) + " reached");
   };
   // Stops a run that has blown up (non-finite fields or grains, CFL far above the step's,
   // grains deep in each other), naming where; its limits are not the step's own.
@@ -214,7 +196,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
       [&](Scene&, const std::string& why) {
         if (!quiet) std::cerr << "lesdem-barchan: " << why << "; state saved\n";
       },
-      intervals, frames, vtk, vtk_fluid, progress_line, checkpoints, watchdog, wall_limit,
+      intervals, frames, vtk, vtk_fluid, progress_line, ex::every_wall_minutes(p.checkpoint_minutes, save_state), watchdog,
+      ex::wall_time_limit(p.max_wall_minutes, wall_start),
       [&](Scene&) { wall_mark = ld::wall_seconds(); });
   const bool stopped_early = !result.completed;
   progress.finish(t_rel(sim), sim.steps());

@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: MIT
 // The phases the bed examples share: a stretch of the coupled scene's time stepped through
 // lesdem::run with a progress line, and the hold (the grains frozen in place while an imposed
-// flow adjusts to them, then released at rest).
+// flow adjusts to them, then released at rest); and the wall-clock observers of a long run
+// (periodic checkpoints, a wall-time limit).
 #pragma once
 #include <string>
+#include <utility>
 
+#include "lesdem/core/error.hpp"
 #include "lesdem/core/progress.hpp"
+#include "lesdem/core/timer.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/stepper/run.hpp"
+#include "lesdem/stepper/watchdog.hpp"
 #include "example_support.hpp"
 
 namespace lesdem::examples {
@@ -34,6 +39,25 @@ void hold_grains(Scene& sim, double duration, double mass_factor, const Vec3& gr
   run_phase(sim, duration, label, popt, note);
   scale_grain_inertia(grains, 1.0 / mass_factor);
   grains.set_gravity(gravity);
+}
+
+/// An observer for lesdem::run that calls fn() every `minutes` of wall time from now (a
+/// periodic checkpoint); never when minutes <= 0.
+template <class Fn>
+auto every_wall_minutes(double minutes, Fn fn) {
+  return [minutes, fn = std::move(fn), next = wall_seconds() + 60.0 * minutes](auto&) mutable {
+    if (minutes > 0 && wall_seconds() > next) fn(), next += 60.0 * minutes;
+  };
+}
+
+/// An observer that stops the run cleanly (RunStopped: the run's stop handler saves its state)
+/// once `minutes` of wall time have passed since the wall clock read `start`; never when
+/// minutes <= 0.
+inline auto wall_time_limit(double minutes, double start) {
+  return [minutes, start](auto&) {
+    if (minutes > 0 && wall_seconds() - start > 60.0 * minutes)
+      throw RunStopped("max_wall_minutes = " + detail::to_text(minutes) + " reached");
+  };
 }
 
 }  // namespace lesdem::examples
