@@ -7,9 +7,12 @@
 // stepper is the bare solver.
 #pragma once
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
@@ -59,31 +62,32 @@ Part make_part(Arg&& a) {
 
 namespace detail {
 // Rebinding one policy slot of a composed part (OpenLB's exchange_*): the grains' contact
-// law, the fluid's SGS model. Unmatched parts (NoFluid, NoGrains) have nothing to rebind.
+// law, the fluid's SGS model, its equations. A slot is named by its position in the part's
+// template arguments, whatever their number, so a part that gains a trailing parameter (a
+// communicator policy) keeps its rebinds. Unmatched parts (NoFluid, NoGrains) have nothing to
+// rebind.
+template <std::size_t Slot, class Part, class New>
+struct replace_argument;
+template <std::size_t Slot, template <class...> class P, class... A, class New>
+struct replace_argument<Slot, P<A...>, New> {
+  static_assert(Slot < sizeof...(A), "lesdem: rebinding a policy slot the part does not have");
+  template <std::size_t... I>
+  static auto rebound(std::index_sequence<I...>) -> P<std::conditional_t<I == Slot, New, std::tuple_element_t<I, std::tuple<A...>>>...>;
+  using type = decltype(rebound(std::index_sequence_for<A...>{}));
+};
+inline constexpr std::size_t contact_slot = 0;    ///< dem::System<Contact, Rolling, Rotation, ...>
+inline constexpr std::size_t sgs_slot = 1;        ///< fluid::ChannelFlow<Grid, Sgs, Forcing, Time, Poisson, Equations, ...>
+inline constexpr std::size_t equations_slot = 5;  ///< the same ChannelFlow
 template <class Grains, class Contact>
-struct rebind_contact;
-template <template <class, class, class> class S, class C0, class R, class Rot, class C>
-struct rebind_contact<S<C0, R, Rot>, C> {
-  using type = S<C, R, Rot>;
-};
+using rebind_contact = replace_argument<contact_slot, Grains, Contact>;
 template <class Fluid, class Sgs>
-struct rebind_sgs;
-template <template <class, class, class, class, class, class> class F, class G, class S0, class Fo, class T, class Fft,
-          class Eq, class S>
-struct rebind_sgs<F<G, S0, Fo, T, Fft, Eq>, S> {
-  using type = F<G, S, Fo, T, Fft, Eq>;
-};
+using rebind_sgs = replace_argument<sgs_slot, Fluid, Sgs>;
+template <class Fluid, class Equations>
+using rebind_equations = replace_argument<equations_slot, Fluid, Equations>;
 // Looked up through a trait so that a scene without a coupling still instantiates.
 template <class Coupling, class Force>
 struct add_force {
   using type = typename Coupling::template with_force<Force>;
-};
-template <class Fluid, class Equations>
-struct rebind_equations;
-template <template <class, class, class, class, class, class> class F, class G, class S, class Fo, class T, class Fft,
-          class E0, class E>
-struct rebind_equations<F<G, S, Fo, T, Fft, E0>, E> {
-  using type = F<G, S, Fo, T, Fft, E>;
 };
 }  // namespace detail
 
