@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 lesdem_add_test_area(lesdem_tests_fluid fluid test_fluid_ops.cpp test_channel_flow.cpp test_volume_averaged.cpp
-  test_parameter_sweep.cpp)
+  test_parameter_sweep.cpp test_threaded_loops.cpp)
 
 # The example's smoke preset end to end, then its summary.json keys.
 if(TARGET lesdem-channel)
