@@ -164,32 +164,62 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{p.expansion_ratio, p.first_cell});
   Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk});
   const fs::path ckpt = out / "checkpoint.bin";
+  const double t_end = p.t_spinup + p.t_average;
+  // The checkpoint holds the flow (fields, forcing, statistics) and the run's own record: the
+  // time series, the largest Courant number, the next snapshot time and the snapshot count. A
+  // resumed run continues bit-identically, its outputs those of an uninterrupted run. Neither
+  // wall-clock time nor the checkpoint schedule is in it: the final one equals, byte for byte,
+  // that of an uninterrupted run however often the run checkpointed or was resumed.
+  ld::io::CsvTable series({"t", "step", "dt", "cfl", "u_bulk", "tau_w", "u_tau", "f_drive", "ke"});
+  double max_cfl = 0.0;
+  const double vtk_dt = p.vtk_snapshots > 0 ? t_end / p.vtk_snapshots : 1e300;
+  double next_ckpt = p.checkpoint_every > 0 ? p.checkpoint_every : 1e300;
+  double next_vtk = p.vtk_snapshots > 0 ? vtk_dt : 1e300;
+  long long snap = 0;
+  ld::io::PvdCollection pvd(out / "channel.pvd");
+  auto save_state = [&]() {
+    ld::io::CheckpointWriter w;
+    flow.save(w);
+    std::vector<double> rows;
+    for (const auto& r : series.data()) rows.insert(rows.end(), r.begin(), r.end());
+    w.put("run/series", rows);
+    w.put("run/max_courant", max_cfl);
+    w.put("run/next_snapshot", next_vtk);
+    w.put("run/snapshots", snap);
+    w.write(ckpt);
+  };
   if (!cl.resume().empty()) {
-    ld::io::load_checkpoint(fs::path(cl.resume()) / "checkpoint.bin", flow);
+    const ld::io::CheckpointReader r(fs::path(cl.resume()) / "checkpoint.bin");
+    flow.load(r);
+    if (r.contains("run/series")) {  // a flow's own checkpoint has no run record: a fresh series then
+      const auto rows = r.get_vector<double>("run/series");
+      const std::size_t nc = 9;
+      if (rows.size() % nc != 0) throw ld::Error("checkpoint record run/series in " + r.path(), std::to_string(rows.size()) + " values", "rows of 9");
+      for (std::size_t i = 0; i < rows.size(); i += nc) series.add_row(std::vector<double>(rows.begin() + i, rows.begin() + i + nc));
+      max_cfl = r.get_double("run/max_courant");
+      if (p.vtk_snapshots > 0) next_vtk = r.get_double("run/next_snapshot");
+      snap = r.get_int64("run/snapshots");
+    } else if (p.vtk_snapshots > 0) {
+      next_vtk = std::max(vtk_dt, flow.time() + 1e-12);
+    }
+    if (p.checkpoint_every > 0) next_ckpt = flow.time() + p.checkpoint_every;
+    std::error_code same_ec;
+    if (fs::equivalent(cl.resume(), out, same_ec)) pvd.resume(flow.time());  // the snapshots written up to the checkpoint
   } else {
     flow.set_turbulent(p.u_bulk, p.u_tau_guess, p.amplitude, static_cast<std::uint64_t>(p.seed));
   }
-  const double t_end = p.t_spinup + p.t_average;
   if (!cl.quiet())
     std::cerr << "lesdem-channel " << p.preset << ": " << p.nx << " x " << p.ny << " x " << p.nz << " cells, dy1 = "
               << grid.dy(0) << " m, centre dy = " << grid.dy(p.ny / 2) << " m, SGS " << p.sgs << ", threads "
               << ld::max_threads() << "\n";
   ld::ProgressReporter progress(std::cerr, flow.time(), t_end, p.preset,
                                 ld::ProgressOptions{cl.quiet() ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
-  ld::io::CsvTable series({"t", "step", "dt", "cfl", "u_bulk", "tau_w", "u_tau", "f_drive", "ke", "wall_s"});
   std::vector<double> step_seconds;
-  double next_ckpt = p.checkpoint_every > 0 ? flow.time() + p.checkpoint_every : 1e300;
-  ld::io::PvdCollection pvd(out / "channel.pvd");
-  int snap = 0;
   auto write_vtk = [&]() {
     const std::string name = "channel_" + std::to_string(snap++) + ".vtr";
     ld::io::write_flow_vtr(out / name, flow);
     pvd.add(flow.time(), name);
-    pvd.write();
   };
-  const double vtk_dt = p.vtk_snapshots > 0 ? t_end / p.vtk_snapshots : 1e300;
-  double next_vtk = p.vtk_snapshots > 0 ? std::max(vtk_dt, flow.time() + 1e-12) : 1e300;
-  double max_cfl = 0.0;
   const double wall0 = ld::wall_seconds();
   while (flow.time() < t_end * (1.0 - 1e-12) && flow.steps() < p.max_steps) {
     const double dt_stable = flow.stable_dt(1.0);
@@ -209,15 +239,15 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
     if (flow.steps() % 10 == 0 || !averaging) {
       const double tw = flow.wall_shear_stress();
       series.add_row({flow.time(), static_cast<double>(flow.steps()), dt, cfl_now, flow.bulk_velocity(), tw,
-                      std::sqrt(std::abs(tw)), flow.driving_acceleration(), flow.kinetic_energy(), ld::wall_seconds() - wall0});
-    }
-    if (flow.time() >= next_ckpt) {
-      ld::io::save_checkpoint(ckpt, flow);
-      next_ckpt += p.checkpoint_every;
+                      std::sqrt(std::abs(tw)), flow.driving_acceleration(), flow.kinetic_energy()});
     }
     if (flow.time() >= next_vtk - 1e-12) {
       write_vtk();
       next_vtk += vtk_dt;
+    }
+    if (flow.time() >= next_ckpt) {  // after this step's outputs: a resume redoes none and misses none
+      next_ckpt += p.checkpoint_every;
+      save_state();
     }
     if (!cl.quiet()) {
       char extra[160];
@@ -228,7 +258,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   }
   progress.finish(flow.time(), flow.steps());
   if (flow.statistics().samples() == 0) flow.sample_statistics();
-  ld::io::save_checkpoint(ckpt, flow);
+  save_state();
   series.write(out / "timeseries.csv");
 
   // ---- profiles in wall units and the DNS comparison
