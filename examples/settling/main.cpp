@@ -10,6 +10,7 @@
 // by --set closure=... among the shipped ones to compare them.
 #include <lesdem/lesdem.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -44,6 +45,8 @@ namespace fs = std::filesystem;
 using Grid = ld::grid::ChannelGrid<ld::grid::UniformStretching>;
 using Grains = ld::dem::System<ld::dem::contact::HertzMindlin>;
 
+constexpr int max_grains = 20000;  // suspension: the most grains the rejection fill places
+
 struct Params {
   double d = 5e-4, rho_p = 2500.0, rho_f = 1000.0, nu = 1e-6, g = 9.81;
   double t_end = 0.3, dt_fluid = 1e-3, dt_dem = 5e-6;
@@ -53,6 +56,7 @@ struct Params {
   std::string closure = "schiller-naumann";
   std::string equations = "incompressible";  // bed: or "volume-averaged" (Ergun's own balance)
   bool quiet = false;
+  bool check = false;  // --check: each case builds its scene and returns before the first step
 };
 
 static Grains make_grains(const ld::Vec3& hi, ld::Vec3 gravity, bool floor) {
@@ -97,6 +101,8 @@ static ld::io::JsonObject run_single(const Params& P, const fs::path& out) {
             make_grains(ld::Vec3(lx, ly, lz), ld::Vec3(0, -P.g, 0), false), {},
             ld::StepperConfig{.dem_dt = P.dt_dem, .fluid_dt = P.dt_fluid});
   sim.grains().add_grain(ld::Vec3(0.5 * lx, 0.9 * ly, 0.5 * lz), 0.5 * P.d, P.rho_p);
+  const double ref = cp::drag::terminal_velocity(Closure{}, P.d, P.rho_p, P.rho_f, P.nu, P.g);
+  if (P.check) return {};
   ld::io::CsvTable series({"t", "v"});
   ld::ProgressReporter progress(std::cerr, 0.0, P.t_end, "single",
                                 {.mode = P.quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
@@ -108,7 +114,6 @@ static ld::io::JsonObject run_single(const Params& P, const fs::path& out) {
   progress.finish(sim.time(), sim.steps());
   series.write(out / "velocity.csv");
   const double v = series.data().back()[1];
-  const double ref = cp::drag::terminal_velocity(Closure{}, P.d, P.rho_p, P.rho_f, P.nu, P.g);
   ld::io::JsonObject j;
   j.set("terminal_velocity", v).set("terminal_velocity_reference", ref)
       .set("terminal_velocity_rel_error", std::abs(v - ref) / ref).set("steps", sim.steps());
@@ -123,17 +128,26 @@ static ld::io::JsonObject run_suspension(const Params& P, const fs::path& out) {
   const double lx = 0.008, ly = 0.008, lz = 0.008, vp = M_PI * P.d * P.d * P.d / 6;
   // Grains kept 1 mm from the walls: the measured region is a suspension, the walls only close the box.
   const double margin = 1e-3;
-  // grains = N overrides the solid fraction, up to the count of the largest solid fraction accepted (0.4)
-  const int n_max = static_cast<int>(0.4 * lx * (ly - 2 * margin) * lz / vp);
+  // grains = N overrides the solid fraction, up to the count of the largest solid fraction
+  // accepted (0.4) and at most max_grains (the rejection fill is quadratic in the count).
+  const double per_fraction = lx * (ly - 2 * margin) * lz / vp;  // grains per unit solid fraction
+  const int n_max = static_cast<int>(std::min(0.4 * per_fraction, static_cast<double>(max_grains)));
   if (P.grains > n_max)
     throw ld::Error("grains", std::to_string(P.grains),
-                    "[0, " + std::to_string(n_max) + "] (0: from solid_fraction; at most a solid fraction of 0.4)");
-  const int n = P.grains > 0 ? P.grains : static_cast<int>(P.solid_fraction * lx * (ly - 2 * margin) * lz / vp);
+                    "[0, " + std::to_string(n_max) + "] (0: from solid_fraction; at most a solid fraction of 0.4 and " +
+                        std::to_string(max_grains) + " grains)");
+  const double n_fraction = P.solid_fraction * per_fraction;
+  if (P.grains == 0 && !(n_fraction >= 1 && n_fraction <= n_max))
+    throw ld::Error("solid_fraction", ld::detail::to_text(P.solid_fraction),
+                    "between one grain and " + std::to_string(n_max) + " grains of diameter " + ld::detail::to_text(P.d) +
+                        " m in the box (or set grains)");
+  const int n = P.grains > 0 ? P.grains : static_cast<int>(n_fraction);
   Scene sim([&] { return Fluid(Grid(lx, ly, lz, 8, 8, 8), {P.rho_f, P.nu}, {}, {.bulk_velocity = 0.0}); },
             make_grains(ld::Vec3(lx, ly, lz), ld::Vec3(-P.g, 0, 0), true), {},
             ld::StepperConfig{.dem_dt = P.dt_dem, .fluid_dt = P.dt_fluid});
   for (const auto& x : random_fill(ld::Vec3(0, margin, 0), ld::Vec3(lx, ly - margin, lz), n, P.d, 42))
     sim.grains().add_grain(x, 0.5 * P.d, P.rho_p);
+  if (P.check) return {};
   ld::io::CsvTable series({"t", "mean_velocity"});
   ld::ProgressReporter progress(std::cerr, 0.0, P.t_end, "suspension",
                                 {.mode = P.quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
@@ -186,6 +200,8 @@ static ld::io::JsonObject run_bed_with(const Params& P, const fs::path& out) {
   const double a = 0.55e-3;  // simple cubic lattice spacing: solid fraction pi/6 (d/a)^3
   const int nl = 8;
   const double lx = nl * a, ly = nl * a, lz = nl * a;
+  if (!(P.d < a))
+    throw ld::Error("diameter", ld::detail::to_text(P.d), "< " + ld::detail::to_text(a) + " m for the bed (its lattice spacing)");
   // Grains made immovable (density 1e12, no gravity): a fixed bed.
   Scene sim([&] { return Fluid(Grid(lx, ly, lz, 8, 16, 8), {P.rho_f, P.nu}, {}, {.bulk_velocity = P.bed_velocity}); },
             make_grains(ld::Vec3(lx, ly, lz), ld::Vec3::Zero(), false), {},
@@ -194,6 +210,7 @@ static ld::io::JsonObject run_bed_with(const Params& P, const fs::path& out) {
     for (int j = 0; j < nl; ++j)
       for (int k = 0; k < nl; ++k) sim.grains().add_grain(ld::Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a), 0.5 * P.d, 1e12);
   sim.fluid().set_laminar(P.bed_velocity);
+  if (P.check) return {};
   ld::io::CsvTable series({"t", "pressure_gradient"});
   ld::ProgressReporter progress(std::cerr, 0.0, P.t_end, "bed",
                                 {.mode = P.quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
@@ -253,17 +270,29 @@ int main(int argc, char** argv) {
         else if (preset == "bed") runs = {"bed"}, P.closure = "gidaspow", P.t_end = 0.05, P.dt_fluid = 2e-4;
         else if (preset == "smoke") runs = {"single", "suspension", "bed"}, P.t_end = 0.004, P.dt_fluid = 1e-3, P.grains = 50;
         else throw ld::Error("--preset", preset, "single, suspension, bed, smoke");
+        // Every key read with the range it accepts; the bounds beyond the physical ones refuse
+        // the absurd (a 1e-300 s step, a 1e300 s run).
         P.closure = cl.get_string("closure", P.closure);
-        P.t_end = cl.get_positive("t_end", P.t_end);
-        P.dt_fluid = cl.get_positive("dt_fluid", P.dt_fluid);
-        P.dt_dem = cl.get_positive("dt_dem", P.dt_dem);
-        P.solid_fraction = cl.get("solid_fraction", P.solid_fraction, 0.0, 0.4, {false, true});
-        P.d = cl.get("diameter", P.d, 0.0, 2e-3, {false, true});  // at most a quarter of the 8 mm boxes
+        if (P.closure != "schiller-naumann" && P.closure != "gidaspow" && P.closure != "difelice" && P.closure != "wenyu")
+          throw ld::Error("closure", P.closure, "schiller-naumann, gidaspow, difelice, wenyu");
+        P.t_end = cl.get("t_end", P.t_end, 1e-6, 1e4);             // s
+        P.dt_fluid = cl.get("dt_fluid", P.dt_fluid, 1e-7, 0.1);    // s
+        P.dt_dem = cl.get("dt_dem", P.dt_dem, 1e-9, 1e-3);         // s
+        if (P.dt_dem > P.dt_fluid)  // the DEM sub-cycles the fluid step
+          throw ld::Error("dt_dem", ld::detail::to_text(P.dt_dem), "<= dt_fluid = " + ld::detail::to_text(P.dt_fluid));
+        P.solid_fraction = cl.get("solid_fraction", P.solid_fraction, 1e-4, 0.4);
+        P.d = cl.get("diameter", P.d, 1e-5, 2e-3);  // m: 10 um to a quarter of the 8 mm boxes
         P.grains = cl.get_int("grains", P.grains, 0, 1000000);  // 0: from solid_fraction (suspension)
         P.equations = cl.get_string("equations", P.equations);
         if (P.equations != "incompressible" && P.equations != "volume-averaged")
           throw ld::Error("--set equations", P.equations, "incompressible, volume-averaged");
         cl.check_all_used();
+        if (cl.check()) {  // --check: each case of the preset built (its grains placed), nothing run or written
+          P.check = true;
+          for (const auto& r : runs)
+            (void)(r == "single" ? dispatch<Single>(P, {}) : r == "suspension" ? dispatch<Suspension>(P, {}) : dispatch<Bed>(P, {}));
+          return ld::examples::parameters_checked(cl);
+        }
         const fs::path out = cl.out();
         fs::create_directories(out);
         const double t0 = ld::wall_seconds();

@@ -14,7 +14,7 @@ if(TARGET lesdem-settling)
                          "grains=99999999999|single|invalid grains = 99999999999 \\(accepted: an integer in"
                          "grains=100000|suspension|invalid grains = 100000 \\(accepted: \\[0, [0-9]+\\]"
                          "diameter=nan|single|invalid diameter = nan"
-                         "dt_dem=0|single|invalid dt_dem = 0 \\(accepted: > 0, finite\\)")
+                         "dt_dem=0|single|invalid dt_dem = 0 \\(accepted: \\[1e-09, 0.001\\]\\)")
     string(REPLACE "|" ";" _parts "${_case}")
     list(GET _parts 0 _kv)
     list(GET _parts 1 _preset)
@@ -26,6 +26,12 @@ if(TARGET lesdem-settling)
                                    --out ${CMAKE_CURRENT_BINARY_DIR}/settling_refused)
     set_tests_properties(${_name} PROPERTIES PASS_REGULAR_EXPRESSION "${_regex}" TIMEOUT 30 LABELS "coupling;examples")
   endforeach()
+  # Every --set key through the bad-value classes of its row in settling.keys (--check: the
+  # smoke preset's three cases validated and built, nothing run or written).
+  add_test(NAME example.settling.bad_input_sweep
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/common/sweep_keys.sh $<TARGET_FILE:lesdem-settling>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/settling.keys --preset smoke)
+  set_tests_properties(example.settling.bad_input_sweep PROPERTIES LABELS "coupling;examples")
 endif()
 
 # The README's composition example is compiled (and run) as written: it cannot rot.
