@@ -4,6 +4,7 @@
 // Schiller-Naumann drag towards the still fluid through the External hook, and a constant
 // rolling-resistance torque) and settle the pile; `bench` builds LIGGGHTS' settled
 // 40,000-grain periodic bed (../shared/peers/liggghts-bed) and times 10,000 steps.
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,9 +22,9 @@
 #include "lesdem/io/command_line.hpp"
 #include "lesdem/io/csv.hpp"
 #include "lesdem/io/json.hpp"
+#include "example_support.hpp"
 #if __has_include("lesdem/io/vtk.hpp")
 #include "lesdem/io/vtk.hpp"
-#include "example_support.hpp"
 #define LESDEM_PILE_HAS_VTK 1
 #endif
 
@@ -123,29 +124,42 @@ Shape pile_shape(const Grains& s, double d) {
   return sh;
 }
 
+// The pile's box (m): x and z in [-0.1, 0.1], the floor at y = 0, open up to y = 0.05.
+constexpr double box_half_width = 0.1, box_height = 0.05;
+
 int run_pile(const io::CommandLine& cl, bool paper) {
-  // Parameters (the paper's grains and water; smoke is a small fast pour).
-  const auto n = static_cast<std::size_t>(cl.get_int("grains", paper ? 40000 : 300));
-  const double d = cl.get("diameter", 0.5e-3), rho_p = cl.get("rho_p", 2500.0), rho_f = cl.get("rho_f", 1000.0);
-  const double nu = cl.get("nu", 1e-6), g = cl.get("g", 9.81), dt = cl.get("dt", 5e-6);
-  const double mu_r = cl.get("rolling", 0.2);
-  const double pour_r = cl.get("pour_radius", paper ? 6e-3 : 1.5e-3);
-  const double pour_y = cl.get("pour_height", paper ? 12e-3 : 3e-3);
-  const double pour_h = cl.get("pour_thickness", paper ? 4e-3 : 2e-3);
-  const double t_max = cl.get("t_max", paper ? 12.0 : 0.4);
-  const double ke_grain = cl.get("settle_ke_per_grain", 1e-15);
-  const auto seed = static_cast<std::uint64_t>(cl.get_int("seed", 20200101));
+  // Parameters (the paper's grains and water; smoke is a small fast pour), each read with the
+  // range it accepts: the bounds beyond the physical ones refuse the absurd (a 1e-300 s step,
+  // a 1e300 s pour, a modulus of 1e300 Pa).
+  const auto n = static_cast<std::size_t>(cl.get_int("grains", paper ? 40000 : 300, 1, 1'000'000));
+  const double d = cl.get("diameter", 0.5e-3, 1e-5, 1e-2);  // m
+  const double rho_f = cl.get("rho_f", 1000.0, 0.1, 2e4);   // kg/m^3: air to the densest liquids
+  const double rho_p = cl.get("rho_p", 2500.0, 1.0, 2e4);   // kg/m^3
+  if (!(rho_p > rho_f))  // grains that do not sink make no pile
+    throw lesdem::Error("rho_p", lesdem::detail::to_text(rho_p), "> rho_f = " + lesdem::detail::to_text(rho_f) + " (grains that sink)");
+  const double nu = cl.get("nu", 1e-6, 1e-8, 1.0);          // m^2/s
+  const double g = cl.get("g", 9.81, 1e-2, 100.0);          // m/s^2
+  const double dt = cl.get("dt", 5e-6, 1e-9, 1e-3);         // s
+  const double mu_r = cl.get("rolling", 0.2, 0.0, 10.0);
+  // The pour region: a cylinder at least one diameter wide and thick, its base two diameters
+  // above the floor (grains fallen below it clear it for the next batch), inside the box.
+  const double pour_r = cl.get("pour_radius", paper ? 6e-3 : 1.5e-3, d, box_half_width);
+  const double pour_y = cl.get("pour_height", paper ? 12e-3 : 3e-3, 2 * d, box_height - d);
+  const double pour_h = cl.get("pour_thickness", paper ? 4e-3 : 2e-3, d, box_height - pour_y);
+  const double t_max = cl.get("t_max", paper ? 12.0 : 0.4, 0.0, 1e5, {false, true});  // s
+  const double ke_grain = cl.get("settle_ke_per_grain", 1e-15, 0.0, 1.0);  // J (0: run to t_max)
+  const auto seed = static_cast<std::uint64_t>(cl.get_int("seed", 20200101LL));  // any 64-bit integer
   dem::contact::HertzMindlin law;
-  law.youngs_modulus = cl.get("E", 5e6);
-  law.poisson_ratio = cl.get("poisson", 0.45);
-  law.restitution = cl.get("restitution", 0.1);
-  law.friction = cl.get("friction", 0.6);
+  law.youngs_modulus = cl.get("E", 5e6, 1.0, 1e13);  // Pa
+  law.poisson_ratio = cl.get("poisson", 0.45, -1.0, 0.5, {false, true});
+  law.restitution = cl.get("restitution", 0.1, 0.0, 1.0, {false, true});
+  law.friction = cl.get("friction", 0.6, 0.0, 10.0);
   cl.check_all_used();
 
   using Grains = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
   dem::SystemConfig cfg;
-  cfg.domain.lo = Vec3(-0.1, 0, -0.1);
-  cfg.domain.hi = Vec3(0.1, 0.05, 0.1);
+  cfg.domain.lo = Vec3(-box_half_width, 0, -box_half_width);
+  cfg.domain.hi = Vec3(box_half_width, box_height, box_half_width);
   cfg.walls = {dem::PlaneWall::floor(0.0)};
   cfg.gravity = Vec3(0, -g * (1.0 - rho_f / rho_p), 0);  // buoyant weight
   Grains s(law, cfg, dem::rolling::ConstantTorque{mu_r});
@@ -153,6 +167,10 @@ int run_pile(const io::CommandLine& cl, bool paper) {
   const double vt = terminal_speed(d, rho_p, rho_f, nu, g);
   const dem::insertion::Cylinder region{Vec3::Zero(), pour_r, pour_y, pour_y + pour_h};
   const dem::insertion::Diameters dist{d, d};
+  if (cl.check()) {  // --check: the system built and the first batch of the pour placed; nothing run or written
+    for (const auto& q : dem::insertion::random_fill(region, n, dist, seed, {}, 2000)) s.add_grain(q.centre, q.radius, rho_p, Vec3(0, -vt, 0));
+    return lesdem::examples::parameters_checked(cl);
+  }
 
   lesdem::ProgressReporter prog(std::cerr, 0.0, t_max, "pile", {cl.quiet() ? lesdem::ProgressMode::quiet : lesdem::ProgressMode::automatic});
   const double t0 = lesdem::wall_seconds();
@@ -228,19 +246,22 @@ int run_pile(const io::CommandLine& cl, bool paper) {
 /// 2000 timed "fall" steps, settled in chunks of 5000 steps until KE < 2e-9 J, then 10,000
 /// timed steps of the settled bed.
 int run_bench(const io::CommandLine& cl) {
-  const auto n = static_cast<std::size_t>(cl.get_int("grains", 40000));
-  const auto nsteps = cl.get_int("steps", 10000);
-  const auto nfall = cl.get_int("fall_steps", 2000);
-  const double dt = cl.get("dt", 5e-6);
+  // 1,000 grains (a 4.7 mm square bed) to a million.
+  const auto n = static_cast<std::size_t>(cl.get_int("grains", 40000, 1000, 1'000'000));
+  const auto nsteps = cl.get_int("steps", 10000LL, 1LL, 1'000'000'000LL);
+  const auto nfall = cl.get_int("fall_steps", 2000LL, 0LL, 1'000'000'000LL);
+  const double dt = cl.get("dt", 5e-6, 1e-9, 1e-3);  // s
   const double scale = std::sqrt(static_cast<double>(n) / 40000.0);  // footprint for other N
   const double lx = 0.03 * scale, lz = 0.03 * scale, ly = 0.05;
   // Thread counts to time the settled bed with, in one run (e.g. "1,2"); default: --threads.
   const std::string timing = cl.get_string("timing_threads", std::to_string(lesdem::max_threads()));
   std::vector<int> thread_list;
-  for (std::size_t a = 0; a < timing.size();) {
+  for (std::size_t a = 0; a <= timing.size();) {  // each item one whole integer in [1, 1024]
     const std::size_t b = std::min(timing.find(',', a), timing.size());
-    const int t = std::atoi(timing.substr(a, b - a).c_str());
-    if (t < 1) throw lesdem::Error("timing_threads", timing, "comma-separated thread counts >= 1");
+    int t = 0;
+    const auto [ptr, ec] = std::from_chars(timing.data() + a, timing.data() + b, t);
+    if (ec != std::errc{} || ptr != timing.data() + b || t < 1 || t > 1024)
+      throw lesdem::Error("timing_threads", timing, "comma-separated thread counts in [1, 1024]");
     thread_list.push_back(t);
     a = b + 1;
   }
@@ -257,6 +278,7 @@ int run_bench(const io::CommandLine& cl) {
   const auto g = dem::insertion::random_fill(dem::insertion::Box{Vec3(0, 0.0003, 0), Vec3(lx, 0.0123, lz)}, n,
                                              dem::insertion::Diameters{0.5e-3, 0.5e-3}, 32452867, {}, 100000);
   for (const auto& q : g) s.add_grain(q.centre, q.radius, 2500.0, Vec3(0, -0.05, 0));
+  if (cl.check()) return lesdem::examples::parameters_checked(cl);  // --check: the bed filled; nothing run or written
   s.step(dt);  // LIGGGHTS: run 1 (insertion)
   double t = lesdem::wall_seconds();
   for (long long k = 0; k < nfall; ++k) s.step(dt);
