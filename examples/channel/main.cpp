@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -120,36 +121,36 @@ Params make_preset(const ld::io::CommandLine& cl) {
     for (const auto& [n, d] : preset_list()) names += (names.empty() ? "" : ", ") + n;
     throw ld::Error("--preset", p.preset, names);
   }
-  p.lx = cl.get("lx", p.lx);
-  p.ly = cl.get("ly", p.ly);
-  p.lz = cl.get("lz", p.lz);
-  p.nx = static_cast<int>(cl.get_int("nx", p.nx));
-  p.ny = static_cast<int>(cl.get_int("ny", p.ny));
-  p.nz = static_cast<int>(cl.get_int("nz", p.nz));
-  p.first_cell = cl.get("first_cell", p.first_cell);
-  p.expansion_ratio = cl.get("expansion_ratio", p.expansion_ratio);
-  p.u_bulk = cl.get("u_bulk", p.u_bulk);
-  p.nu = cl.get("nu", p.nu);
+  // Every key read with the range it accepts (the preset's value is checked too); the bounds
+  // beyond the physical ones refuse the absurd (a 1e-300 s step, a 1e300 s average).
+  constexpr double big = std::numeric_limits<double>::max();
+  constexpr double t_max = 1e6;  // s: no phase of a laboratory channel lasts longer
+  auto D = [&](const char* k, double& v, double lo, double hi, ld::Bounds b = {}) { v = cl.get(k, v, lo, hi, b); };
+  auto I = [&](const char* k, int& v, int lo, int hi) { v = cl.get_int(k, v, lo, hi); };
+  auto zero_or = [&](const char* k, double& v, double lo, double hi, const char* zero) {  // 0: a default applies
+    v = cl.get(k, v);
+    if (v != 0.0 && !(v >= lo && v <= hi))
+      throw ld::Error(k, ld::detail::to_text(v), std::string("0 (") + zero + ") or [" + ld::detail::to_text(lo) + ", " +
+                                                     ld::detail::to_text(hi) + "]");
+  };
+  D("lx", p.lx, 1e-4, 100.0), D("ly", p.ly, 1e-4, 100.0), D("lz", p.lz, 1e-4, 100.0);  // m
+  I("nx", p.nx, 1, 4096), I("ny", p.ny, 4, 4096), I("nz", p.nz, 1, 4096);
+  zero_or("first_cell", p.first_cell, 1e-9, 0.5 * p.ly, "from expansion_ratio");  // m
+  D("expansion_ratio", p.expansion_ratio, 1.0, 1e3);
+  D("u_bulk", p.u_bulk, 0.0, 100.0, {false, true});  // m/s
+  D("nu", p.nu, 1e-8, 1.0);                          // m^2/s
   p.sgs = cl.get_string("sgs", p.sgs);
-  p.cw = cl.get("cw", p.cw);
-  p.cs = cl.get("cs", p.cs);
-  p.cfl = cl.get("cfl", p.cfl);
-  p.dt = cl.get("dt", p.dt);
-  p.t_spinup = cl.get("t_spinup", p.t_spinup);
-  p.t_average = cl.get("t_average", p.t_average);
-  p.max_steps = cl.get_int("max_steps", p.max_steps);
-  p.sample_every = static_cast<int>(cl.get_int("sample_every", p.sample_every));
-  p.u_tau_guess = cl.get("u_tau_guess", p.u_tau_guess);
-  p.amplitude = cl.get("amplitude", p.amplitude);
+  D("cw", p.cw, 0.0, 1.0, {false, true}), D("cs", p.cs, 0.0, 1.0, {false, true});
+  D("cfl", p.cfl, 1e-3, 1.0);
+  zero_or("dt", p.dt, 1e-9, 1.0, "from cfl");  // s
+  D("t_spinup", p.t_spinup, 0.0, t_max), D("t_average", p.t_average, 0.0, t_max, {false, true});
+  p.max_steps = cl.get_int("max_steps", p.max_steps, 1LL, 1'000'000'000'000LL);
+  I("sample_every", p.sample_every, 1, 1'000'000'000);
+  D("u_tau_guess", p.u_tau_guess, 0.0, 10.0, {false, true});  // m/s
+  D("amplitude", p.amplitude, 0.0, 10.0);
   p.seed = cl.get_int("seed", p.seed);
-  p.checkpoint_every = cl.get("checkpoint_every", p.checkpoint_every);
-  p.vtk_snapshots = static_cast<int>(cl.get_int("vtk_snapshots", p.vtk_snapshots));
-  ld::require_in_range("cfl", p.cfl, 0.0, 1.0, {false, true});
-  ld::require_non_negative("t_spinup", p.t_spinup);
-  ld::require_positive("t_average", p.t_average);
-  ld::require_at_least("sample_every", p.sample_every, 1);
-  ld::require_positive("u_bulk", p.u_bulk);
-  if (p.dt != 0.0) ld::require_positive("dt", p.dt);
+  zero_or("checkpoint_every", p.checkpoint_every, 1e-6, big, "only at the end");  // s
+  I("vtk_snapshots", p.vtk_snapshots, 0, 100'000);
   if (p.sgs != "none" && p.sgs != "smagorinsky" && p.sgs != "wale") throw ld::Error("sgs", p.sgs, "none, smagorinsky, wale");
   return p;
 }
@@ -159,10 +160,14 @@ using ld::examples::median_of;
 template <class Sgs>
 int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   using Flow = ld::fluid::ChannelFlow<Grid, Sgs, ld::fluid::forcing::ConstantFlowRate, Scheme>;
-  const fs::path out = cl.out();
-  fs::create_directories(out);
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{p.expansion_ratio, p.first_cell});
   Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk});
+  if (cl.check()) {  // --check: the grid and the flow built, the turbulent start laid; nothing run or written
+    flow.set_turbulent(p.u_bulk, p.u_tau_guess, p.amplitude, static_cast<std::uint64_t>(p.seed));
+    return ld::examples::parameters_checked(cl);
+  }
+  const fs::path out = cl.out();
+  fs::create_directories(out);
   const fs::path ckpt = out / "checkpoint.bin";
   const double t_end = p.t_spinup + p.t_average;
   // The checkpoint holds the flow (fields, forcing, statistics) and the run's own record: the

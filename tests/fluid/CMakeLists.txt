@@ -13,6 +13,12 @@ if(TARGET lesdem-channel)
   set_tests_properties(example.channel.summary PROPERTIES DEPENDS example.channel.smoke)
   add_test(NAME example.channel.bad_input COMMAND lesdem-channel --preset smoke --set cfl=1.5 --out ${_out}_bad --quiet)
   set_tests_properties(example.channel.bad_input PROPERTIES LABELS fluid WILL_FAIL TRUE)
+  # Every --set key through the bad-value classes of its row in channel.keys (--check: the grid
+  # and the flow built, nothing run or written).
+  add_test(NAME example.channel.bad_input_sweep
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/common/sweep_keys.sh $<TARGET_FILE:lesdem-channel>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/channel.keys --preset smoke)
+  set_tests_properties(example.channel.bad_input_sweep PROPERTIES LABELS fluid)
   # Fault injection (tests/kill_and_resume.sh): a longer smoke channel (~4,800 steps, three VTK
   # snapshots), checkpointing at every step (dt ~ 0.02 s), killed with SIGKILL eight times at
   # random moments (every other one aimed inside a checkpoint write), resumed each time from it;
