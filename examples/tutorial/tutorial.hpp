@@ -48,17 +48,18 @@ inline Params read_params(const ld::io::CommandLine& cl) {
     throw ld::Error("--preset", cl.preset(), "default or smoke");
   }
   // Each key is read with its accepted range: a bad value is an error naming the key, the
-  // value and the range (exit status 2), never a silent fallback, a hang or a NaN run.
-  p.grains = cl.get_int("grains", p.grains, 1, 100000);             // and a pile that fits: build_pile
-  p.diameter = cl.get("diameter", p.diameter, 0.0, 0.25 * ly, {false, true});  // m
-  p.rho_p = cl.get_positive("rho_p", p.rho_p);
-  p.rolling = cl.get_non_negative("rolling", p.rolling);
-  p.t_settle = cl.get_non_negative("t_settle", p.t_settle);
-  p.t_flow = cl.get_non_negative("t_flow", p.t_flow);
-  p.bulk_velocity = cl.get_finite("bulk_velocity", p.bulk_velocity);
-  p.dt_dem = cl.get_positive("dt_dem", p.dt_dem);
-  p.dt_out = cl.get_positive("dt_out", p.dt_out);
-  p.nx = cl.get_int("nx", p.nx, 1, 1024), p.ny = cl.get_int("ny", p.ny, 1, 1024), p.nz = cl.get_int("nz", p.nz, 1, 1024);
+  // value and the range (exit status 2), never a silent fallback, a hang or a NaN run. The
+  // bounds beyond the physical ones refuse the absurd (a 1e-300 s step, a 1e300 s run).
+  p.grains = cl.get_int("grains", p.grains, 1, 100000);          // and a pile that fits: build_pile
+  p.diameter = cl.get("diameter", p.diameter, 1e-5, 0.25 * ly);  // m
+  p.rho_p = cl.get("rho_p", p.rho_p, 1.0, 1e5);                  // kg/m^3
+  p.rolling = cl.get("rolling", p.rolling, 0.0, 10.0);
+  p.t_settle = cl.get("t_settle", p.t_settle, 0.0, 1e4);         // s
+  p.t_flow = cl.get("t_flow", p.t_flow, 0.0, 1e4);               // s
+  p.bulk_velocity = cl.get("bulk_velocity", p.bulk_velocity, -100.0, 100.0);  // m/s (< 0: a reversed flow)
+  p.dt_dem = cl.get("dt_dem", p.dt_dem, 1e-9, 1e-3);             // s
+  p.dt_out = cl.get("dt_out", p.dt_out, 1e-6, 1e4);              // s
+  p.nx = cl.get_int("nx", p.nx, 1, 1024), p.ny = cl.get_int("ny", p.ny, 4, 1024), p.nz = cl.get_int("nz", p.nz, 1, 1024);
   cl.check_all_used();  // a misspelt --set key is an error, not silently ignored
   return p;
 }
@@ -270,6 +271,13 @@ int run_program(int argc, char** argv, const std::string& step, const std::strin
     if (cl.threads() > 0) ld::set_threads(cl.threads());
     const Params p = read_params(cl);
     auto sim = make(p);  // built in place: a scene is not movable
+    if (cl.check()) {    // --check: the scene built and the pile laid; nothing run or written
+      build_pile(sim.grains(), p);
+      std::cout << "parameters valid; keys:";  // every --set key read (tests/common/sweep_keys.sh)
+      for (const auto& k : cl.keys_read()) std::cout << " " << k;
+      std::cout << "\n";
+      return 0;
+    }
     run(sim, p, cl.out(), cl.quiet());
 #ifdef LESDEM_TUTORIAL_PLOT_SCRIPT
     const std::string cmd = "/usr/bin/python3 '" LESDEM_TUTORIAL_PLOT_SCRIPT "' '" + cl.out() + "'" +

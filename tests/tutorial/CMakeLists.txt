@@ -15,6 +15,12 @@ foreach(step IN ITEMS step1-pile step2-one-way step3-two-way step4-koch-hill)
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:lesdem-tutorial-${step}> -DDIR=${_dir}
                      -DFLUID=${_fluid} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial_run.cmake)
     set_tests_properties(tutorial.${step}.smoke PROPERTIES LABELS "tutorial;examples" TIMEOUT 300)
+    # Every --set key through the bad-value classes of its row in tutorial.keys (--check: the
+    # scene built and the pile laid, nothing run or written).
+    add_test(NAME example.tutorial.${step}.bad_input_sweep
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/common/sweep_keys.sh $<TARGET_FILE:lesdem-tutorial-${step}>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.keys --preset smoke)
+    set_tests_properties(example.tutorial.${step}.bad_input_sweep PROPERTIES LABELS "tutorial;examples")
   endif()
 endforeach()
 if(TARGET lesdem-tutorial-step1-pile)
@@ -28,10 +34,10 @@ if(TARGET lesdem-tutorial-step1-pile)
                          "grains=99999999999|invalid grains = 99999999999"
                          "grains=90000|invalid grains = 90000 \\(accepted: \\[1, [0-9]+\\] for diameter"
                          "diameter=nan|invalid diameter = nan \\(accepted: a number\\)"
-                         "diameter=1|invalid diameter = 1 \\(accepted: \\(0, 0.003\\]\\)"
-                         "dt_out=0|invalid dt_out = 0 \\(accepted: > 0, finite\\)"
+                         "diameter=1|invalid diameter = 1 \\(accepted: \\[1e-05, 0.003\\]\\)"
+                         "dt_out=0|invalid dt_out = 0 \\(accepted: \\[1e-06, 10000\\]\\)"
                          "t_settle=nan|invalid t_settle = nan"
-                         "t_settle=-1|invalid t_settle = -1 \\(accepted: >= 0, finite\\)"
+                         "t_settle=-1|invalid t_settle = -1 \\(accepted: \\[0, 10000\\]\\)"
                          "nx=0|invalid nx = 0 \\(accepted: an integer in \\[1, 1024\\]\\)")
     string(REPLACE "|" ";" _parts "${_case}")
     list(GET _parts 0 _kv)
