@@ -6,10 +6,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "lesdem/coupling/coupling.hpp"
 #include "lesdem/coupling/drag/gidaspow.hpp"
+#include "lesdem/coupling/drag/schiller_naumann.hpp"
+#include "lesdem/coupling/force/added_mass.hpp"
 #include "lesdem/coupling/force/drag.hpp"
 #include "lesdem/coupling/force/pressure_gradient.hpp"
 #include "lesdem/coupling/voidfraction/centre.hpp"
@@ -23,6 +29,7 @@
 #include "lesdem/fluid/forcing/constant_pressure_gradient.hpp"
 #include "lesdem/grid/channel_grid.hpp"
 #include "lesdem/grid/stretching/geometric_stretching.hpp"
+#include "lesdem/io/checkpoint.hpp"
 #include "lesdem/stepper/coupled_stepper.hpp"
 #include "lesdem/stepper/run.hpp"
 
@@ -33,6 +40,7 @@ using UGrid = grid::ChannelGrid<grid::UniformStretching>;
 using GGrid = grid::ChannelGrid<grid::GeometricStretching>;
 using StillFluid = fluid::ChannelFlow<UGrid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
 using PaperFluid = fluid::ChannelFlow<GGrid, fluid::sgs::None, fluid::forcing::ConstantFlowRate>;
+using RateFluid = fluid::ChannelFlow<UGrid, fluid::sgs::None, fluid::forcing::ConstantFlowRate>;
 using Drag2 = cp::Forces<cp::force::Drag<cp::drag::Gidaspow>, cp::force::PressureGradient>;
 
 namespace {
@@ -453,6 +461,155 @@ TEST_CASE("a thousand-to-one ratio of the largest to the smallest cell: laminar 
     worst = std::max(worst, std::abs(sim.fluid().u()(0, j, 0) - 1.5 * ub * (1 - e * e)));
   }
   CHECK(worst < 0.01 * ub);
+}
+
+namespace {
+// The bed examples' hold (examples/common/example_support.hpp, scale_grain_inertia): mass and
+// inertia times `factor`, the grains stopped.
+void scale_inertia(Grains& g, double factor) {
+  auto& pa = g.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    pa.get<dem::field::Mass>(i) *= factor;
+    pa.get<dem::field::Inertia>(i) *= factor;
+    pa.get<dem::field::Velocity>(i).setZero();
+    pa.get<dem::field::Omega>(i).setZero();
+  }
+}
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream is(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST_CASE("a flow switched on at once over a settled bed (with and without the hold): grains and water finite, "
+          "no grain faster than the flow, the flow rate held", "[stability][coupling]") {
+  using Scene = CoupledStepper<RateFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, Drag2>>;
+  const double L = 0.008, H = 0.008, W = 0.004, r = 2.4e-4, rho = 2500.0, ub = 0.25;
+  const Vec3 g(0, -9.81, 0);
+  const bool hold = GENERATE(false, true);
+  CAPTURE(hold);
+  // Water at rest (flow rate held at 0), two layers of 0.48 mm glass grains, 16 x 8 each, settled.
+  Scene sim([&] { return RateFluid(UGrid(L, H, W, 8, 16, 4), {}, {}, {}); },
+            Grains(dem::contact::HertzMindlin{}, box(Vec3(L, H, W), true, g)), {},
+            StepperConfig{.dem_dt = 5e-6, .fluid_dt = 2e-4});
+  for (int l = 0; l < 2; ++l)
+    for (int i = 0; i < 16; ++i)
+      for (int k = 0; k < 8; ++k)
+        sim.grains().add_grain(Vec3((i + 0.5 + 0.25 * l) * 5e-4, r + 1e-5 + l * 4.6e-4, (k + 0.5 + 0.25 * l) * 5e-4), r, rho);
+  Watchdog dog;
+  for (int s = 0; s < 150; ++s) {  // 0.03 s
+    sim.step();
+    dog(sim);
+  }
+  auto& gr = sim.grains();
+  REQUIRE(gr.size() == 256);
+  REQUIRE(gr.max_speed() < 2e-3);  // at rest; the water only stirred by their settling
+  REQUIRE(sim.fluid().max_velocity() < 0.02 * ub);
+  // The developed laminar flow, everywhere at once (through the bed too), its flow rate held.
+  sim.fluid().set_laminar(ub);
+  sim.fluid().set_target_bulk_velocity(ub);
+  const double m = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  double worst_grain = 0, worst_fluid = 0, worst_ke = 0;
+  auto bounded = [&](int steps) {
+    for (int s = 0; s < steps; ++s) {
+      sim.step();
+      dog(sim);
+      worst_grain = std::max(worst_grain, gr.max_speed());
+      worst_fluid = std::max(worst_fluid, sim.fluid().max_velocity());
+      double ke = 0;  // translational, with the grains' true mass (not the hold's)
+      for (std::size_t i = 0; i < gr.size(); ++i) ke += 0.5 * m * gr.particles().get<dem::field::Velocity>(i).squaredNorm();
+      worst_ke = std::max(worst_ke, ke);
+      REQUIRE(std::isfinite(sim.fluid().bulk_velocity()));
+    }
+  };
+  if (hold) {  // frozen (mass x 1e5, gravity off) while the through-flow adjusts, then released at rest
+    scale_inertia(gr, 1e5);
+    gr.set_gravity(Vec3::Zero());
+    std::vector<Vec3> x0;
+    for (std::size_t i = 0; i < gr.size(); ++i) x0.push_back(gr.particles().get<dem::field::Position>(i));
+    bounded(100);  // 0.02 s
+    double moved = 0;
+    for (std::size_t i = 0; i < gr.size(); ++i) moved = std::max(moved, (gr.particles().get<dem::field::Position>(i) - x0[i]).norm());
+    CHECK(moved < 1e-3 * r);  // held in place
+    CHECK(worst_grain < 1e-3);
+    scale_inertia(gr, 1e-5);
+    gr.set_gravity(g);
+  }
+  bounded(250);  // 0.05 s released
+  CAPTURE(worst_grain, worst_fluid, worst_ke);
+  CHECK(sim.fluid().bulk_velocity() == Approx(ub).epsilon(1e-8));
+  CHECK(worst_fluid < 2.0 * ub);                  // laminar peak 1.5 ub; the bed only slows the water
+  CHECK(worst_grain < worst_fluid);               // no grain faster than the water that drives it
+  CHECK(worst_ke < 256 * 0.5 * m * ub * ub);      // below every grain at the bulk velocity
+  CHECK(gr.size() == 256);
+  double lowest = H, highest = 0;  // still in the channel, none through the floor
+  for (std::size_t i = 0; i < gr.size(); ++i) {
+    const double y = gr.particles().get<dem::field::Position>(i).y();
+    lowest = std::min(lowest, y), highest = std::max(highest, y);
+  }
+  CHECK(lowest > 0.9 * r);
+  CHECK(highest < 0.5 * H);
+}
+
+TEST_CASE("a restart at the end of a coupling interval that rebuilt the neighbour list and removed grains through "
+          "the outflow continues bit-identically (the whole saved state equal byte for byte)", "[stability][coupling][checkpoint]") {
+  // The whole-scene restart of tests/coupling is of sedimenting grains without contacts; this
+  // one carries contact and wall histories, re-sorts, removals, the added mass's sampler and
+  // an adaptive interval across the restart.
+  using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient, cp::force::AddedMass>;
+  using Scene = CoupledStepper<RateFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  const double L = 0.012, H = 0.006, W = 0.004, r = 2.4e-4, rho = 2500.0;
+  auto cfg = box(Vec3(L, H, W), true);
+  cfg.domain.periodic = {false, false, true};
+  cfg.outflow = {.enabled = true, .axis = 0, .position = 0.0105};
+  cfg.resort_interval = 50;
+  // Adaptive fluid interval (CFL), a flow dragging a sliding, colliding sheet of grains into the outflow.
+  const StepperConfig sc{.dem_dt = 5e-6, .fluid_dt = 0.0, .cfl = 0.5, .max_fluid_dt = 4e-4};
+  auto make = [&] {
+    RateFluid f(UGrid(L, H, W, 12, 12, 4), {}, {}, {.bulk_velocity = 0.15});
+    f.set_laminar(0.15);
+    return f;
+  };
+  Scene a(make, Grains(dem::contact::HertzMindlin{}, cfg), {}, sc);
+  for (int l = 0; l < 2; ++l)
+    for (int i = 0; i < 18; ++i)
+      for (int k = 0; k < 8; ++k)
+        a.grains().add_grain(Vec3(1e-3 + (i + 0.25 * l) * 5e-4, r + 2e-6 + l * 4.7e-4, (k + 0.5 + 0.25 * l) * 5e-4), r, rho,
+                             Vec3(0.3 - 0.01 * i, 0.0, 0.0));
+  // Step to the end of an interval in which the neighbour list was rebuilt and grains left.
+  Watchdog dog;
+  int at = -1;
+  for (int s = 0; s < 400 && at < 0; ++s) {
+    const auto rebuilds = a.grains().rebuild_count();
+    const auto left = a.grains().outflow().size();
+    a.step();
+    dog(a);
+    if (a.grains().rebuild_count() > rebuilds && a.grains().outflow().size() > left && left > 0) at = s;
+  }
+  REQUIRE(at >= 0);
+  REQUIRE(a.grains().contact_count() > 0);  // enduring contacts: their histories are carried
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto saved = dir / "lesdem_stability_restart.ckpt";
+  io::save_checkpoint(saved, a);
+  for (int s = 0; s < 60; ++s) a.step();
+  Scene b(make, Grains(dem::contact::HertzMindlin{}, cfg), {}, sc);  // built empty: everything from the file
+  io::load_checkpoint(saved, b);
+  for (int s = 0; s < 60; ++s) b.step();
+  CAPTURE(at, a.grains().outflow().size(), a.grains().rebuild_count());
+  CHECK(a.grains().outflow().size() > 0);
+  CHECK(a.time() == b.time());
+  CHECK(a.last_dt() == b.last_dt());
+  CHECK(a.grains().rebuild_count() == b.grains().rebuild_count());
+  CHECK(a.grains().outflow().ids == b.grains().outflow().ids);
+  CHECK(a.grains().outflow().times == b.grains().outflow().times);
+  REQUIRE(a.grains().size() == b.grains().size());
+  // Every record of the two scenes (fields, grains, neighbour list, contact and wall histories,
+  // coupler's carried state, clocks) equal byte for byte.
+  const auto fa = dir / "lesdem_stability_restart_a.ckpt", fb = dir / "lesdem_stability_restart_b.ckpt";
+  io::save_checkpoint(fa, a);
+  io::save_checkpoint(fb, b);
+  CHECK(file_bytes(fa) == file_bytes(fb));
+  for (const auto& f : {saved, fa, fb}) std::filesystem::remove(f);
 }
 
 // Proved elsewhere (one line each):
