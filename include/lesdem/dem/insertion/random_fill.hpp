@@ -127,7 +127,10 @@ std::vector<Sphere> random_fill(const Region& region, std::size_t count, const D
   Random rng(seed);
   const double h = dist.d_max;
   auto key = [&](const Vec3& x, int ox, int oy, int oz) {
-    const auto c = [&](double v, int o) { return static_cast<std::int64_t>(std::floor(v / h)) + o; };
+    // Clamped before the cast: a cell index beyond int64 (a region 1e300 diameters wide) is
+    // undefined behaviour; only its low 21 bits enter the key (the hash aliases, the overlap
+    // test stays exact).
+    const auto c = [&](double v, int o) { return static_cast<std::int64_t>(std::clamp(std::floor(v / h), -0x1p62, 0x1p62)) + o; };
     return (static_cast<std::uint64_t>(c(x.x(), ox) & 0x1fffff) << 42) | (static_cast<std::uint64_t>(c(x.y(), oy) & 0x1fffff) << 21) |
            static_cast<std::uint64_t>(c(x.z(), oz) & 0x1fffff);
   };
