@@ -33,16 +33,17 @@ if(TARGET lesdem-barchan)
                    ${CMAKE_CURRENT_SOURCE_DIR}/barchan.keys --preset smoke)
   set_tests_properties(example.barchan.bad_input_sweep PROPERTIES LABELS barchan)
   # Fault injection (tests/kill_and_resume.sh): the smoke barchan, checkpointing every ~0.1 s
-  # of wall time, killed with SIGKILL six times at random moments (its coupled phase lasts
-  # ~0.2 s, so most land in the analysis after it), resumed each time from its state.bin (a
-  # kill before the coupled phase has left one starts again: the example reuses the spin-up
+  # of wall time, killed with SIGKILL six times at random moments 0.15-1.65 s after its start
+  # (its coupled phase, 0.4 s of flow, runs from ~0.25 to ~1.55 s: most kills land in it; its
+  # state.bin writes are too short for --aim to catch: none in three aimed kills), resumed
+  # each time from its state.bin (a kill before the coupled phase has left one starts again: the example reuses the spin-up
   # field and the pile it finds complete); the final flow, bed and dune series equal an
   # uninterrupted run's byte for byte.
   add_test(NAME example.barchan.kill_and_resume
            COMMAND ${PROJECT_SOURCE_DIR}/tests/kill_and_resume.sh --exe $<TARGET_FILE:lesdem-barchan> --work ${_out}_killed
-                   --kills 6 --state state.bin --compare "fluid.bin bed_final.vti dune.csv"
+                   --kills 6 --delay 150:1500 --state state.bin --compare "fluid.bin bed_final.vti dune.csv"
                    --checkpointing "--set checkpoint_minutes=0.0015"
-                   -- --preset smoke --threads 1 --quiet --set spinup_from= --set t_end=0.06 --set fixed_bed=0)
+                   -- --preset smoke --threads 1 --quiet --set spinup_from= --set t_end=0.4 --set fixed_bed=0)
   set_tests_properties(example.barchan.kill_and_resume PROPERTIES LABELS barchan)
   add_test(NAME example.barchan.bad_input COMMAND lesdem-barchan --preset smoke --set pile_radius=-1 --out ${_out}_bad --quiet)
   set_tests_properties(example.barchan.bad_input PROPERTIES LABELS barchan WILL_FAIL TRUE)
