@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "common/parameter_sweep.hpp"
+#include "common/small_scene.hpp"
 #include "lesdem/coupling.hpp"
 #include "lesdem/dem.hpp"
 #include "lesdem/fluid.hpp"
@@ -19,16 +20,10 @@ namespace cp = lesdem::coupling;
 using namespace lesdem;
 
 namespace {
-using Grid = grid::ChannelGrid<>;
-using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
-using Grains = dem::System<dem::contact::HertzMindlin>;
-Fluid small_fluid() { return Fluid(Grid(0.02, 0.04, 0.02, 4, 8, 4), fluid::FluidProperties{1000.0, 1e-6}); }
-Grains small_grains() {
-  dem::SystemConfig cfg;
-  cfg.domain.hi = Vec3(0.02, 0.04, 0.02);
-  cfg.domain.periodic = {true, false, true};
-  return Grains(dem::contact::HertzMindlin{}, cfg);
-}
+using Fluid = test::SmallFluid;
+using Grains = test::SmallGrains;
+using test::small_fluid;
+using test::small_grains;
 /// Builds a scene with this coupling policy: the Coupler validates every parameter.
 template <class Policy>
 void build(const Policy& policy) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/parameter_sweep.hpp"
+#include "common/small_scene.hpp"
 #include "lesdem/core/progress.hpp"
 #include "lesdem/coupling.hpp"
 #include "lesdem/dem.hpp"
@@ -21,17 +22,11 @@ namespace cp = lesdem::coupling;
 using namespace lesdem;
 
 namespace {
-using Grid = grid::ChannelGrid<>;
-using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
-using Grains = dem::System<dem::contact::HertzMindlin>;
+using Fluid = test::SmallFluid;
+using Grains = test::SmallGrains;
+using test::small_fluid;
+using test::small_grains;
 using Scene = CoupledStepper<Fluid, Grains, cp::OneWay<cp::voidfraction::Centre, cp::Forces<cp::force::Drag<cp::drag::Stokes>>>>;
-Fluid small_fluid() { return Fluid(Grid(0.02, 0.04, 0.02, 4, 8, 4), fluid::FluidProperties{1000.0, 1e-6}); }
-Grains small_grains() {
-  dem::SystemConfig cfg;
-  cfg.domain.hi = Vec3(0.02, 0.04, 0.02);
-  cfg.domain.periodic = {true, false, true};
-  return Grains(dem::contact::HertzMindlin{}, cfg);
-}
 /// A stand-in for a scene: one unit of time per step.
 struct Clock {
   double t = 0;
