@@ -30,6 +30,8 @@ if(OpenMP_CXX_FOUND)
 endif()
 option(LESDEM_WITH_FFTW "Use FFTW3 for the pressure solver (Eigen's FFT otherwise)" ${_lesdem_fftw_default})
 option(LESDEM_WITH_OPENMP "Parallelise loops with OpenMP" ${_lesdem_omp_default})
+# Off unless asked: the serial build never looks for MPI.
+option(LESDEM_WITH_MPI "Distributed runs: parallel::Mpi and the slab pressure solver (MPI, FFTW-MPI)" OFF)
 
 add_library(lesdem INTERFACE)
 add_library(lesdem::lesdem ALIAS lesdem)
@@ -57,6 +59,28 @@ if(LESDEM_WITH_FFTW)
   target_link_libraries(lesdem INTERFACE PkgConfig::FFTW3)
   target_compile_definitions(lesdem INTERFACE LESDEM_HAS_FFTW3=1)
 endif()
+if(LESDEM_WITH_MPI)
+  # The distributed pressure solver is FFTW's MPI interface: MPI without FFTW has no use yet.
+  if(NOT LESDEM_WITH_FFTW)
+    message(FATAL_ERROR "LESDEM_WITH_MPI=ON needs LESDEM_WITH_FFTW=ON (the slab pressure solver uses FFTW-MPI)")
+  endif()
+  set(MPI_CXX_SKIP_MPICXX ON)  # lesdem calls MPI's C API: no deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "LESDEM_WITH_MPI=ON but MPI was not found (apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+  # Debian's libfftw3-mpi-dev ships no pkg-config file: the library and header by name.
+  find_library(LESDEM_FFTW3_MPI_LIBRARY fftw3_mpi)
+  find_path(LESDEM_FFTW3_MPI_INCLUDE_DIR fftw3-mpi.h)
+  if(NOT LESDEM_FFTW3_MPI_LIBRARY OR NOT LESDEM_FFTW3_MPI_INCLUDE_DIR)
+    message(FATAL_ERROR "LESDEM_WITH_MPI=ON but fftw3_mpi was not found (apt-get install libfftw3-mpi-dev)")
+  endif()
+  if(NOT LESDEM_FFTW3_MPI_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+    target_include_directories(lesdem SYSTEM INTERFACE ${LESDEM_FFTW3_MPI_INCLUDE_DIR})
+  endif()
+  target_link_libraries(lesdem INTERFACE MPI::MPI_CXX ${LESDEM_FFTW3_MPI_LIBRARY})
+  target_compile_definitions(lesdem INTERFACE LESDEM_HAS_MPI=1)
+endif()
 
 # Header-alone check: `all_verify_interface_header_sets` compiles every header of the file set
 # in its own translation unit (a missing #include fails there). Off by default; .ci/run uses it.
@@ -68,6 +92,7 @@ endif()
 
 add_feature_info(FFTW3 LESDEM_WITH_FFTW "FFTW3 backend for the pressure solver")
 add_feature_info(OpenMP LESDEM_WITH_OPENMP "OpenMP parallel loops")
+add_feature_info(MPI LESDEM_WITH_MPI "MPI communicator and FFTW-MPI slab pressure solver")
 
 # Install + export so that find_package(lesdem) works from another project.
 install(TARGETS lesdem EXPORT lesdemTargets FILE_SET HEADERS)

@@ -28,6 +28,9 @@ foreach(area IN ITEMS io grid fluid dem coupling stepper analysis stability fail
 endforeach()
 
 add_subdirectory(consumer)
+if(LESDEM_WITH_MPI)
+  add_subdirectory(mpi)  # the distributed tests, label mpi (scripts/test-mpi)
+endif()
 
 # The tree speaks of the project, not of when it was done: no working-day labels, session
 # numbers, dated headings or issue numbers in docs, comments or file names (what it looks for,
