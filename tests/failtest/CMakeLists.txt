@@ -18,6 +18,7 @@ lesdem_failtest(coupling_without_grains "a coupling needs both a fluid and grain
 lesdem_failtest(dem_not_a_contact_law "Contact must model ContactLaw")
 lesdem_failtest(dem_rolling_without_rotation "rolling resistance needs rotation::Free")
 lesdem_failtest(fluid_not_an_sgs "Sgs must model SubgridModel")
+lesdem_failtest(parallel_not_a_communicator "Comm must model parallel::Communicator")
 lesdem_failtest(grid_not_a_stretching "Stretching must model GridStretching|must model GridStretching")
 # The control: the same kind of snippet, valid, compiles silently.
 add_test(NAME failtest.control_ok

@@ -149,6 +149,8 @@ TEST_CASE("slab FFTW-MPI pressure solve equals the serial solver's to 1e-13", "[
     const ZSlab slab = solver.slab();
     CHECK(slab.nz == z_slab(s.nz, comm).nz);
     CHECK(comm.sum(std::int64_t{solver.modes()}) == s.nx / 2 + 1);  // every x-mode on one rank
+    if (comm.size() == 4 && s.nz == 3) CHECK(comm.sum(std::int64_t{slab.nz == 0}) == 1);  // one rank idle in z
+    if (comm.size() == 4 && s.nx == 4) CHECK(comm.sum(std::int64_t{solver.modes() == 0}) == 1);  // one idle in x-modes
     Field phi = slab_of(rhs, slab, 7.5);
     solver.solve(phi);
     const double rel = relative_difference(comm, phi, slab, serial);
