@@ -64,7 +64,7 @@ if(LESDEM_WITH_MPI)
   if(NOT LESDEM_WITH_FFTW)
     message(FATAL_ERROR "LESDEM_WITH_MPI=ON needs LESDEM_WITH_FFTW=ON (the slab pressure solver uses FFTW-MPI)")
   endif()
-  set(MPI_CXX_SKIP_MPICXX ON)  # lesdem calls MPI's C API: no deprecated C++ bindings
+  set(MPI_CXX_SKIP_MPICXX ON)  # lesdem calls MPI's C API: the deprecated C++ binding headers stay out
   find_package(MPI COMPONENTS CXX)
   if(NOT MPI_CXX_FOUND)
     message(FATAL_ERROR "LESDEM_WITH_MPI=ON but MPI was not found (apt-get install libopenmpi-dev openmpi-bin)")

@@ -37,8 +37,9 @@ namespace lesdem::fluid::poisson {
 /// [modes_begin(), modes_begin() + modes()), blocks of ceil((nx/2 + 1) / ranks): ranks past
 /// nx/2 + 1 (or past nz, for the planes) hold nothing and idle in the solve.
 /// FFTW_ESTIMATE plans: the same arithmetic in every run at a given rank count. Construction
-/// and every solve are collective over the communicator; plans are made under the FFTW
-/// planner lock, one solver at a time per process.
+/// and every solve are collective over the communicator, and so is destruction (the plans
+/// free their MPI communicators): every rank destroys its solver, before MPI_Finalize. Plans
+/// are made under the FFTW planner lock, one solver at a time per process.
 class SlabFftTridiagonal {
  public:
   /// Plans the transforms (collective) and factorises once for the grid (any ChannelGrid).
