@@ -96,7 +96,7 @@ TEST_CASE("coupling parameter sweep: void-fraction field, terminal velocity", "[
   using E = cp::VoidFractionField;
   sw::aggregate<E>("VoidFractionField", E{}, [](const E& e) { e.validate(); },
                    {sw::real<E>("void_fraction.minimum", &E::minimum, kOpenUnit)},
-                   4 /* eps, solid, clamped_volume, fluid_per_solid: state */);
+                   5 /* eps, solid, clamped_volume, fluid_per_solid, band_rows: state */);
 
   const cp::drag::SchillerNaumann sn;
   auto tv = [&](double d, double rho_p, double rho_f, double nu, double g, double eps) {

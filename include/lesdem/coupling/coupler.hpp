@@ -41,19 +41,25 @@ struct FaceSource {
   ///@{
   fluid::Field ax, ay, az;
   ///@}
-  /// Adds dt_sub * a to the fluid's u, v, w (ghosts included; a volume-averaged fluid adds
-  /// dt_sub * a / eps_face on its interior faces).
+  /// Face rows j < rows may be non-zero (the bed band); -1: any row. Above them every face
+  /// is zero, and apply() skips them.
+  int rows = -1;
+  /// Adds dt_sub * a to the fluid's u, v, w (a volume-averaged fluid adds dt_sub * a /
+  /// eps_face on its interior faces).
   template <class Fluid>
   void apply(Fluid& f, double dt_sub) const {
     if constexpr (volume_averaged_fluid<Fluid>) {
-      f.add_face_source(ax, ay, az, dt_sub);
+      f.add_face_source(ax, ay, az, dt_sub, rows);
       return;
     }
-    auto add = [dt_sub](fluid::Field& u, const fluid::Field& a) {
+    auto add = [dt_sub, this](fluid::Field& u, const fluid::Field& a) {
       double* U = u.data();
       const double* A = a.data();
-      parallel_for("lesdem::coupling::source", 0, static_cast<std::ptrdiff_t>(u.size()),
-                   [&](std::ptrdiff_t q) { U[q] += dt_sub * A[q]; });
+      const int top = rows < 0 ? a.ny() : std::min(rows, a.ny());
+      parallel_for("lesdem::coupling::source", 0, a.nz(), [&](std::ptrdiff_t k) {
+        for (std::ptrdiff_t q = a.index(0, 0, static_cast<int>(k)), e = a.index(0, top, static_cast<int>(k)); q < e; ++q)
+          U[q] += dt_sub * A[q];
+      });
     };
     add(f.u(), ax), add(f.v(), ay), add(f.w(), az);
   }
@@ -242,7 +248,7 @@ class Coupler {
         for (int d = 0; d < 3; ++d) row_momentum_[3 * s.weight_row + d] = dp[d];
       }
       weights_.template scatter<3>(cell_momentum_, cells_.size(),
-                                   [&](std::size_t row, int d) { return row_momentum_[3 * row + d]; });
+                                   [&](std::size_t row, int d) { return row_momentum_[3 * row + d]; }, &momentum_rows_);
       to_faces(fluid.properties().density);
     }
   }
@@ -269,8 +275,11 @@ class Coupler {
   /// Momentum (N s) the grains received from disturbance forces in the last interval.
   Vec3 returned_momentum() const {
     Vec3 s = Vec3::Zero();
-    for (std::size_t q = 0; q < cell_momentum_.size(); q += 3)
-      s += Vec3(cell_momentum_[q], cell_momentum_[q + 1], cell_momentum_[q + 2]);
+    const int rows = std::min(momentum_rows_, grid_.ny());  // above the band every cell is zero
+    for (int k = 0; k < grid_.nz(); ++k)
+      for (int j = 0; j < rows; ++j)
+        for (std::int64_t c = cells_(0, j, k), e = c + grid_.nx(); c < e; ++c)
+          s += Vec3(cell_momentum_[3 * c], cell_momentum_[3 * c + 1], cell_momentum_[3 * c + 2]);
     return s;
   }
 
@@ -306,7 +315,8 @@ class Coupler {
 
   // Cell momentum -> face accelerations. x and z: half to each face of the cell (uniform,
   // periodic); y: half to each interior face, all of it to the interior face for the wall
-  // cells (a wall face cannot move), so the faces receive exactly the cells' total.
+  // cells (a wall face cannot move), so the faces receive exactly the cells' total. Only the
+  // face rows of the band and those the previous interval wrote are visited.
   void to_faces(double rho) {
     const int nx = grid_.nx(), ny = grid_.ny(), nz = grid_.nz();
     auto& ax = source_.ax;
@@ -314,26 +324,31 @@ class Coupler {
     auto& az = source_.az;
     const double scale = -1.0 / (rho * interval_);  // fluid gets minus the grains' momentum
     const double dx = grid_.dx(), dz = grid_.dz();
+    // Face rows j <= band rows can be non-zero (the v faces on the band's top).
+    const int rows = std::min(weights_.rows(), ny) + 1;
+    const int top = std::min(std::max(rows, face_rows_), ny + 1);
+    face_rows_ = rows;
+    source_.rows = rows;
     parallel_for("lesdem::coupling::to_faces", 0, nz, [&](std::ptrdiff_t kk) {
-      const int k = static_cast<int>(kk);
-      for (int j = 0; j <= ny; ++j)
+      const int k = static_cast<int>(kk), km = (k + nz - 1) % nz;
+      for (int j = 0; j < top; ++j) {
+        auto M = [&](int i, int jj, int kq, int d) { return cell_momentum_[3 * static_cast<std::size_t>(cells_(i, jj, kq)) + d]; };
+        const double vol_x = j < ny ? dx * grid_.dy(j) * dz : 0.0;
+        const double vol_y = j > 0 && j < ny ? dx * grid_.dyc(j) * dz : 0.0;
+        const double below = j - 1 == 0 ? 1.0 : 0.5, above = j == ny - 1 ? 1.0 : 0.5;
         for (int i = 0; i < nx; ++i) {
-          auto M = [&](int ii, int jj, int kq, int d) {
-            return cell_momentum_[3 * static_cast<std::size_t>(cells_((ii + nx) % nx, jj, (kq + nz) % nz)) + d];
-          };
+          const int im = i == 0 ? nx - 1 : i - 1;
           if (j < ny) {
-            const double vol = dx * grid_.dy(j) * dz;
-            ax(i, j, k) = scale * 0.5 * (M(i - 1, j, k, 0) + M(i, j, k, 0)) / vol;
-            az(i, j, k) = scale * 0.5 * (M(i, j, k - 1, 2) + M(i, j, k, 2)) / vol;
+            ax(i, j, k) = scale * 0.5 * (M(im, j, k, 0) + M(i, j, k, 0)) / vol_x;
+            az(i, j, k) = scale * 0.5 * (M(i, j, km, 2) + M(i, j, k, 2)) / vol_x;
           }
           if (j == 0 || j == ny) {
             ay(i, j, k) = 0.0;
           } else {
-            const double below = j - 1 == 0 ? 1.0 : 0.5, above = j == ny - 1 ? 1.0 : 0.5;
-            const double vol = dx * grid_.dyc(j) * dz;
-            ay(i, j, k) = scale * (below * M(i, j - 1, k, 1) + above * M(i, j, k, 1)) / vol;
+            ay(i, j, k) = scale * (below * M(i, j - 1, k, 1) + above * M(i, j, k, 1)) / vol_y;
           }
         }
+      }
     });
   }
 
@@ -350,6 +365,7 @@ class Coupler {
   std::vector<GrainState> g_;
   std::vector<Departed> departed_;
   std::vector<double> row_momentum_, cell_momentum_;
+  int momentum_rows_ = 0, face_rows_ = 0;  // band rows written last interval (GrainWeights::scatter)
   FaceSource source_;
   double interval_ = 0, last_dt_ = 0, eps_interval_ = 0;
 };

@@ -86,7 +86,7 @@ class FluidSampler {
     viscosity_ = fl.properties().viscosity;
     drive_ = fl.driving_acceleration();
     if constexpr (need_gradp) {
-      zero(gradp_);
+      zero_rows(gradp_, j_end);  // the rows subtract_gradient accumulates into
       fluid::ops::subtract_gradient(metrics_, gradp_.x, gradp_.y, gradp_.z, fl.p(), -1.0, j_end);  // = +grad p
     }
     if constexpr (need_visc)
@@ -97,23 +97,28 @@ class FluidSampler {
       fluid::ops::momentum_rhs<false>(metrics_, fl.u(), fl.v(), fl.w(), 0.0, nullptr, dudt_.x, dudt_.y, dudt_.z,
                                  {.advection = true, .diffusion = false, .wall_normal_diffusion = false, .j_end = j_end});
       const bool have_prev = has_prev_ && dt > 0.0;
+      // The previous velocity is kept on the band and a margin above it (rows a bed's
+      // grains reach next interval); a row that enters the grains' reach from beyond the
+      // margin gets du/dt = 0 for one interval.
+      const int keep = std::min(j_end + 1 + std::max(8, j_end / 2), grid_.ny() + 1);
       auto combine = [&](fluid::Field& a, const fluid::Field& now, fluid::Field& before) {
         double* A = a.data();
         const double* N = now.data();
         double* B = before.data();
-        const int rows = std::min(j_end + 1, a.ny());
+        const int rows = std::min(j_end + 1, a.ny()), kept = std::min(keep, a.ny());
         parallel_for("lesdem::coupling::dudt", 0, a.nz(), [&](std::ptrdiff_t k) {
-          for (int j = 0; j < rows; ++j)
+          for (int j = 0; j < rows; ++j) {
+            const bool prev = have_prev && j < prev_rows_;
             for (std::ptrdiff_t q = a.index(0, j, static_cast<int>(k)), e = q + a.nx(); q < e; ++q)
-              A[q] = (have_prev ? (N[q] - B[q]) / dt : 0.0) - A[q];
+              A[q] = (prev ? (N[q] - B[q]) / dt : 0.0) - A[q];
+          }
+          std::copy(N + a.index(-1, -1, static_cast<int>(k)), N + a.index(-1, kept, static_cast<int>(k)), B + a.index(-1, -1, static_cast<int>(k)));
         });
-        // The previous velocity is kept everywhere, so rows that enter the grains' reach later
-        // still get a correct du/dt.
-        std::copy(N, N + a.size(), B);
       };
       combine(dudt_.x, fl.u(), prev_.x);
       combine(dudt_.y, fl.v(), prev_.y);
       combine(dudt_.z, fl.w(), prev_.z);
+      prev_rows_ = keep;
       has_prev_ = true;
     }
     if constexpr (need_vort) compute_vorticity(fl, j_end);
@@ -124,6 +129,7 @@ class FluidSampler {
   template <class Writer>
   void save(Writer& w, const std::string& prefix) const {
     w.put(prefix + "has_prev", static_cast<std::int64_t>(has_prev_));
+    w.put(prefix + "prev_rows", static_cast<std::int64_t>(prev_rows_));
     if constexpr (need_dudt) {
       w.put(prefix + "prev_u", prev_.x.span()), w.put(prefix + "prev_v", prev_.y.span()), w.put(prefix + "prev_w", prev_.z.span());
     }
@@ -132,6 +138,8 @@ class FluidSampler {
   template <class Reader>
   void load(const Reader& r, const std::string& prefix) {
     has_prev_ = r.get_int64(prefix + "has_prev") != 0;
+    // A checkpoint without the record kept the previous velocity on every row.
+    prev_rows_ = r.contains(prefix + "prev_rows") ? static_cast<int>(r.get_int64(prefix + "prev_rows")) : grid_.ny() + 1;
     if constexpr (need_dudt) {
       r.read_into(prefix + "prev_u", prev_.x.span()), r.read_into(prefix + "prev_v", prev_.y.span());
       r.read_into(prefix + "prev_w", prev_.z.span());
@@ -157,7 +165,16 @@ class FluidSampler {
   }
 
  private:
-  static void zero(detail::FaceTriple& f) { f.x.fill(0.0), f.y.fill(0.0), f.z.fill(0.0); }
+  // Zeroes the face rows j < j_end of each field (ghost columns of those rows included).
+  static void zero_rows(detail::FaceTriple& f, int j_end) {
+    for (fluid::Field* a : {&f.x, &f.y, &f.z}) {
+      const int rows = std::min(j_end, a->ny());
+      double* A = a->data();
+      parallel_for("lesdem::coupling::zero_rows", 0, a->nz(), [&](std::ptrdiff_t k) {
+        std::fill(A + a->index(-1, 0, static_cast<int>(k)), A + a->index(-1, rows, static_cast<int>(k)), 0.0);
+      });
+    }
+  }
 
   // Vorticity at cell centres from centred differences of the face velocities averaged to
   // the centres (second order in the interior, one-sided next to the walls).
@@ -194,6 +211,7 @@ class FluidSampler {
   Vec3 gravity_;
   double density_ = 1000.0, viscosity_ = 1e-6, drive_ = 0.0;
   bool has_prev_ = false;
+  int prev_rows_ = 0;  // rows j < prev_rows_ of prev_ hold the previous interval's velocity
   [[no_unique_address]] detail::maybe<need_gradp, detail::FaceTriple> gradp_;
   [[no_unique_address]] detail::maybe<need_visc, detail::FaceTriple> visc_;
   [[no_unique_address]] detail::maybe<need_dudt, detail::FaceTriple> dudt_;

@@ -34,22 +34,42 @@ struct VoidFractionField {
   /// Throws lesdem::Error unless minimum is in (0, 1).
   void validate() const { require_in_range("void_fraction.minimum", minimum, 0.0, 1.0, {false, false}); }
 
-  /// Recomputes eps from weights and the grain volumes volume(g).
+  /// Rows j < band_rows may differ from the empty cell (eps 1): the rows the last update
+  /// wrote, so the next one resets only those it leaves.
+  int band_rows = 0;
+
+  /// Recomputes eps from weights and the grain volumes volume(g). Only the bed band (the
+  /// weights' rows and the rows the previous update wrote) is visited: above it every cell
+  /// is empty.
   template <class Grid, class VolumeOf>
   void update(const Grid& grid, GrainWeights& w, VolumeOf&& volume) {
     const CellIndex id(grid);
-    w.scatter<1>(solid, id.size(), [&](std::size_t g, int) { return volume(g); });
-    eps.resize(solid.size());
-    fluid_per_solid.resize(solid.size());
-    clamped_volume = parallel_reduce("lesdem::coupling::eps", 0, static_cast<std::ptrdiff_t>(solid.size()), 0.0,
-                                     [&](std::ptrdiff_t c) {
-                                       const double v = cell_volume(grid, c);
-                                       const double e = 1.0 - solid[c] / v;
-                                       const double ec = std::max(e, minimum);
-                                       eps[c] = ec;
-                                       fluid_per_solid[c] = e < minimum ? ec * v / solid[c] : ec / std::max(1.0 - ec, 1e-300);
-                                       return e < minimum ? (minimum - e) * v : 0.0;
-                                     });
+    const auto ncells = static_cast<std::size_t>(id.size());
+    if (eps.size() != ncells || fluid_per_solid.size() != ncells || solid.size() != ncells) {
+      eps.assign(ncells, 1.0);
+      fluid_per_solid.assign(ncells, 1.0 / 1e-300);  // eps / (1 - eps) of an empty cell, as below
+      solid.clear();
+      band_rows = 0;
+    }
+    int solid_rows = band_rows;
+    w.scatter<1>(solid, id.size(), [&](std::size_t g, int) { return volume(g); }, &solid_rows);
+    const int rows = std::min(std::max(w.rows(), band_rows), id.ny);
+    band_rows = w.rows();
+    const double dx = grid.dx(), dz = grid.dz();
+    clamped_volume = parallel_reduce("lesdem::coupling::eps", 0, id.nz, 0.0, [&](std::ptrdiff_t k) {
+      double clamped = 0.0;
+      for (int j = 0; j < rows; ++j) {
+        const double v = dx * grid.dy(j) * dz;
+        for (std::int64_t c = id(0, j, static_cast<int>(k)), e = c + id.nx; c < e; ++c) {
+          const double ev = 1.0 - solid[c] / v;
+          const double ec = std::max(ev, minimum);
+          eps[c] = ec;
+          fluid_per_solid[c] = ev < minimum ? ec * v / solid[c] : ec / std::max(1.0 - ec, 1e-300);
+          if (ev < minimum) clamped += (minimum - ev) * v;
+        }
+      }
+      return clamped;
+    });
   }
 };
 

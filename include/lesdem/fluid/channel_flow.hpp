@@ -194,9 +194,10 @@ class ChannelFlow {
   /// Volume-averaged only: conjugate-gradient iterations of the last projection.
   int pressure_iterations() const requires volume_averaged { return va_.last_iterations(); }
   /// Volume-averaged only: u += dt a / eps_f on interior faces (a momentum source per unit
-  /// volume and density: the fluid of a face holds eps_f of it).
-  void add_face_source(const Field& ax, const Field& ay, const Field& az, double dt) requires volume_averaged {
-    va_.add_source(m_, u_, v_, w_, ax, ay, az, dt);
+  /// volume and density: the fluid of a face holds eps_f of it); only face rows j < rows
+  /// (-1: all), where a source confined to a bed band is non-zero.
+  void add_face_source(const Field& ax, const Field& ay, const Field& az, double dt, int rows = -1) requires volume_averaged {
+    va_.add_source(m_, u_, v_, w_, ax, ay, az, dt, rows);
   }
 
   /// max over faces of |u|, |v|, |w|, m/s.

@@ -96,8 +96,8 @@ class VolumeAveraging {
   /// u += dt a / eps_f on interior faces: the fluid of a face holds rho eps_f V_f, so the
   /// momentum a rho V_f dt changes its velocity by a dt / eps_f.
   void add_source(const Metrics& m, Field& u, Field& v, Field& w, const Field& ax, const Field& ay, const Field& az,
-                  double dt) const {
-    ops::for_rows("lesdem::fluid::va_source", m, 0, m.ny, [&](int j, int k) {
+                  double dt, int rows = -1) const {
+    ops::for_rows("lesdem::fluid::va_source", m, 0, rows < 0 ? m.ny : std::min(rows, m.ny), [&](int j, int k) {
       const std::ptrdiff_t c0 = u.index(0, j, k);
       for (std::ptrdiff_t c = c0; c < c0 + m.nx; ++c) {
         u.data()[c] += dt * ax.data()[c] / ex_.data()[c];
