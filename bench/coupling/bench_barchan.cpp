@@ -75,9 +75,12 @@ std::unique_ptr<Scene> make_scene(const Case& c) {
                                  ld::StepperConfig{.dem_dt = 5e-6, .fluid_dt = 0.0, .cfl = 0.5, .max_fluid_dt = 2e-3});
 }
 
-void interval(benchmark::State& st, const Case& c) {
+void interval(benchmark::State& st, const Case& c, int warm_up) {
   auto sim = make_scene(c);
-  sim->step();  // first interval: plans, weights, the first neighbour build
+  // Untimed intervals first: the plans, the weights, the first neighbour builds, and the
+  // first touch of every buffer (a page fault costs ~20 us on this VM: in the first few
+  // intervals the fresh pages, not the work, set the time).
+  for (int k = 0; k < warm_up; ++k) sim->step();
   sim->timers().reset();
   const long long rebuilds0 = sim->grains().rebuild_count();
   const double rebuild_s0 = sim->grains().rebuild_seconds();
@@ -104,9 +107,9 @@ void interval(benchmark::State& st, const Case& c) {
 }
 }  // namespace
 
-static void BM_barchan_interval_reduced(benchmark::State& st) { interval(st, reduced); }
-static void BM_barchan_interval_paper(benchmark::State& st) { interval(st, paper); }
-BENCHMARK(BM_barchan_interval_reduced)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_barchan_interval_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(4);
+static void BM_barchan_interval_reduced(benchmark::State& st) { interval(st, reduced, 20); }
+static void BM_barchan_interval_paper(benchmark::State& st) { interval(st, paper, 4); }
+BENCHMARK(BM_barchan_interval_reduced)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(40);
+BENCHMARK(BM_barchan_interval_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
 
 BENCHMARK_MAIN();
