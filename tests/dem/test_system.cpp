@@ -71,6 +71,46 @@ TEST_CASE("Neighbour list equals brute force on random periodic configurations",
   CHECK_THROWS_AS(list.build(x.data(), r.data(), 1, tiny, 1e-4), lesdem::Error);
 }
 
+TEST_CASE("Grains streaming far along an open axis keep cut-off-wide cells and the brute-force list", "[dem][neighbor]") {
+  // A dense clump and a sparse stream 2,000 cut-offs long on an open x axis (z periodic): a
+  // grid that coarsened to bound its memory would test far more candidates; the occupied
+  // cells alone are stored, so it does not.
+  dem::Domain dom;
+  dom.hi = Vec3(2.0, 2e-3, 2e-3);
+  dom.periodic = {false, false, true};
+  const double skin = 0.1e-3, radius = 0.25e-3, cut = 2 * radius + skin;
+  dem::insertion::Random rng(4);
+  std::vector<double> x, r;
+  for (int i = 0; i < 600; ++i) {  // the clump
+    x.insert(x.end(), {rng.uniform(0.0, 4e-3), rng.uniform(0.0, 2e-3), rng.uniform(0.0, 2e-3)});
+    r.push_back(radius);
+  }
+  for (int i = 0; i < 60; ++i) {  // the stream, some in pairs
+    const double xs = rng.uniform(4e-3, 1.2);
+    x.insert(x.end(), {xs, rng.uniform(0.0, 2e-3), rng.uniform(0.0, 2e-3)});
+    r.push_back(radius);
+    if (i % 3 == 0) x.insert(x.end(), {xs + 0.5 * radius, rng.uniform(0.0, 2e-3), rng.uniform(0.0, 2e-3)}), r.push_back(radius);
+  }
+  const std::size_t n = r.size();
+  dem::NeighborList list;
+  list.build(x.data(), r.data(), n, dom, skin);
+  double lo = x[0], hi = x[0];
+  for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, x[3 * i]), hi = std::max(hi, x[3 * i]);
+  CHECK(list.cells()[0] == static_cast<int>(std::floor((hi - lo) / cut)));  // not coarsened
+  std::set<std::pair<std::size_t, std::size_t>> got, want;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < list.num_neighbors(i); ++k) REQUIRE(got.insert({i, list.neighbor(i, k)}).second);
+  const double lz = dom.length()[2];
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      Vec3 d(x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]);
+      d[2] -= lz * std::round(d[2] / lz);
+      if (d.norm() < r[i] + r[j] + skin) want.insert({i, j});
+    }
+  CHECK(want.size() > 1000);
+  CHECK(got == want);
+}
+
 namespace {
 /// Two grains pressed on a floor by gravity, one pushed sideways: a sustained contact with
 /// a growing tangential spring. Returns (tangential force history) for the first grain id.

@@ -4,6 +4,11 @@
 // no wrap-around arithmetic in the contact kernel). Rows come out in grain order whatever
 // the thread count, so builds are deterministic. Also gives Morton keys of the cell grid
 // for the space-filling-curve re-sort.
+//
+// The cells are always one cut-off wide and only the occupied ones are stored (found by a
+// hash of the cell's index): grains that stream away along an open axis stretch the grid's
+// box, not its memory, and never coarsen it (a coarser cell holds many more candidates: at
+// the paper's scale, 3 x coarser cells meant ~30 x the distance tests per rebuild).
 #pragma once
 #include <algorithm>
 #include <array>
@@ -53,47 +58,66 @@ class NeighborList {
     bin(x, n);
 
     const int nt = parallel ? std::max(1, max_threads()) : 1;
-    std::vector<std::vector<std::uint32_t>> tn(static_cast<std::size_t>(nt));
-    std::vector<std::vector<std::uint8_t>> ti(static_cast<std::size_t>(nt));
-    std::vector<std::uint32_t> count(n, 0);
+    // Per-thread rows kept between builds (no allocation once grown) and on their own
+    // cache lines (every push_back moves a vector's end: neighbouring headers would be
+    // shared between threads).
+    if (static_cast<int>(parts_.size()) < nt) parts_.resize(static_cast<std::size_t>(nt));
+    count_.assign(n, 0);
+    std::uint32_t* count = count_.data();
     auto rows = [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
-      auto& vn = tn[static_cast<std::size_t>(t)];
-      auto& vi = ti[static_cast<std::size_t>(t)];
+      auto& vn = parts_[static_cast<std::size_t>(t)].nbr;
+      auto& vi = parts_[static_cast<std::size_t>(t)].image;
       vn.clear(), vi.clear();
+      // The neighbour cells of the grain's cell (found once per run of grains in the same
+      // cell: the grains are in Morton order), in the order the grid's offsets give.
+      std::uint32_t near_cell[27];
+      std::uint8_t near_code[27];
+      int nnear = 0;
+      std::uint32_t near_of = no_cell;
       for (std::ptrdiff_t ii = b; ii < e; ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
         const std::size_t before = vn.size();
-        const int c[3] = {cell_coord(x[3 * i], 0), cell_coord(x[3 * i + 1], 1), cell_coord(x[3 * i + 2], 2)};
-        for (int oz = -1; oz <= 1; ++oz)
-          for (int oy = -1; oy <= 1; ++oy)
-            for (int ox = -1; ox <= 1; ++ox) {
-              int cc[3] = {c[0] + ox, c[1] + oy, c[2] + oz};
-              int s[3] = {0, 0, 0};
-              bool skip = false;
-              for (int d = 0; d < 3; ++d) {
-                if (cc[d] < 0 || cc[d] >= nc_[d]) {
-                  if (!dom.periodic[d]) { skip = true; break; }
-                  s[d] = cc[d] < 0 ? 1 : -1;  // j seen through its image at x_j -/+ L
-                  cc[d] += cc[d] < 0 ? nc_[d] : -nc_[d];
+        if (cell_of_[i] != near_of) {
+          near_of = cell_of_[i];
+          nnear = 0;
+          const int c[3] = {cell_coord(x[3 * i], 0), cell_coord(x[3 * i + 1], 1), cell_coord(x[3 * i + 2], 2)};
+          for (int oz = -1; oz <= 1; ++oz)
+            for (int oy = -1; oy <= 1; ++oy)
+              for (int ox = -1; ox <= 1; ++ox) {
+                int cc[3] = {c[0] + ox, c[1] + oy, c[2] + oz};
+                int s[3] = {0, 0, 0};
+                bool skip = false;
+                for (int d = 0; d < 3; ++d) {
+                  if (cc[d] < 0 || cc[d] >= nc_[d]) {
+                    if (!dom.periodic[d]) { skip = true; break; }
+                    s[d] = cc[d] < 0 ? 1 : -1;  // j seen through its image at x_j -/+ L
+                    cc[d] += cc[d] < 0 ? nc_[d] : -nc_[d];
+                  }
                 }
+                if (skip) continue;
+                const std::uint32_t cell = find_cell(cell_key(cc[0], cc[1], cc[2]));
+                if (cell == no_cell) continue;
+                near_cell[nnear] = cell;
+                near_code[nnear++] = static_cast<std::uint8_t>((s[0] + 1) + 3 * (s[1] + 1) + 9 * (s[2] + 1));
               }
-              if (skip) continue;
-              const std::uint8_t code = static_cast<std::uint8_t>((s[0] + 1) + 3 * (s[1] + 1) + 9 * (s[2] + 1));
-              const Vec3& sh = shifts_[code];
-              const std::size_t cell = static_cast<std::size_t>(cc[0] + nc_[0] * (cc[1] + nc_[1] * cc[2]));
-              for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
-                const std::size_t j = cell_list_[q];
-                if (j <= i) continue;
-                const double dx = x[3 * i] - x[3 * j] + sh[0];
-                const double dy = x[3 * i + 1] - x[3 * j + 1] + sh[1];
-                const double dz = x[3 * i + 2] - x[3 * j + 2] + sh[2];
-                const double rc = r[i] + r[j] + skin;
-                if (dx * dx + dy * dy + dz * dz < rc * rc) {
-                  vn.push_back(static_cast<std::uint32_t>(j));
-                  vi.push_back(code);
-                }
-              }
+        }
+        for (int m = 0; m < nnear; ++m) {
+          const std::uint8_t code = near_code[m];
+          const Vec3& sh = shifts_[code];
+          const std::uint32_t cell = near_cell[m];
+          for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
+            const std::size_t j = cell_list_[q];
+            if (j <= i) continue;
+            const double dx = x[3 * i] - x[3 * j] + sh[0];
+            const double dy = x[3 * i + 1] - x[3 * j + 1] + sh[1];
+            const double dz = x[3 * i + 2] - x[3 * j + 2] + sh[2];
+            const double rc = r[i] + r[j] + skin;
+            if (dx * dx + dy * dy + dz * dz < rc * rc) {
+              vn.push_back(static_cast<std::uint32_t>(j));
+              vi.push_back(code);
             }
+          }
+        }
         count[i] = static_cast<std::uint32_t>(vn.size() - before);
       }
     };
@@ -107,8 +131,8 @@ class NeighborList {
     image_.resize(offsets_[n]);
     std::size_t pos = 0;
     for (int t = 0; t < nt; ++t) {  // blocks are contiguous and in thread order
-      const auto& vn = tn[static_cast<std::size_t>(t)];
-      const auto& vi = ti[static_cast<std::size_t>(t)];
+      const auto& vn = parts_[static_cast<std::size_t>(t)].nbr;
+      const auto& vi = parts_[static_cast<std::size_t>(t)].image;
       std::copy(vn.begin(), vn.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(pos));
       std::copy(vi.begin(), vi.end(), image_.begin() + static_cast<std::ptrdiff_t>(pos));
       pos += vn.size();
@@ -167,6 +191,10 @@ class NeighborList {
     return std::clamp(c, 0, nc_[d] - 1);
   }
 
+  // Cells per axis at most: cell indices fit 60 bits, Morton keys 21 bits per axis.
+  static constexpr double max_cells_per_axis = 1 << 20;
+  static constexpr std::uint32_t no_cell = 0xffffffffu;
+
   void setup_grid(const double* x, std::size_t n, const Domain& dom, double cut) {
     const Vec3 len = dom.length();
     double lo[3], ext[3];
@@ -179,27 +207,16 @@ class NeighborList {
         lo[d] = a, ext[d] = b - a;
       }
     }
-    // Cap the number of cells (grains spread far apart): coarsen uniformly.
-    double h = cut;
-    const double cap = std::max(8.0 * static_cast<double>(n), 1.0e5);
-    for (;;) {
-      double cells = 1.0;
-      for (int d = 0; d < 3; ++d) cells *= std::max(1.0, std::floor(ext[d] / h));
-      if (cells <= cap) break;
-      h *= 1.26;
-    }
     for (int d = 0; d < 3; ++d) {
-      nc_[d] = std::max(1, static_cast<int>(std::floor(ext[d] / h)));
-      if (dom.periodic[d] && nc_[d] < 3 && h > cut) {
-        // The grid was coarsened because the grains spread far along an open axis: a grain
-        // has left the domain (a blown-up step), not a domain too short.
-        int e = 0;
-        for (int q = 1; q < 3; ++q) e = ext[q] > ext[e] ? q : e;
-        throw Error("dem: grain positions along axis " + std::to_string(e),
-                    "spread over " + lesdem::detail::to_text(ext[e]) + " m from " + lesdem::detail::to_text(lo[e]),
-                    "within the domain (length " + lesdem::detail::to_text(len[e]) +
+      if (!(ext[d] / cut < max_cells_per_axis)) {
+        // Over a million cut-offs along an axis (or not finite): a grain has left the domain
+        // (a blown-up step), not a domain too long.
+        throw Error("dem: grain positions along axis " + std::to_string(d),
+                    "spread over " + lesdem::detail::to_text(ext[d]) + " m from " + lesdem::detail::to_text(lo[d]),
+                    "within the domain (length " + lesdem::detail::to_text(len[d]) +
                         " m): a grain left it, i.e. a step was unstable (a smaller DEM step or fluid cfl, or a stabler coupling choice)");
       }
+      nc_[d] = std::max(1, static_cast<int>(std::floor(ext[d] / cut)));
       if (dom.periodic[d] && nc_[d] < 3)
         throw Error("dem.domain length along periodic axis " + std::to_string(d), lesdem::detail::to_text(len[d]),
                     ">= 3 x (2 r_max + skin) = " + lesdem::detail::to_text(3 * cut) + " m");
@@ -212,28 +229,65 @@ class NeighborList {
     }
   }
 
-  void bin(const double* x, std::size_t n) {
-    const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
-    cell_start_.assign(ncell + 1, 0);
-    cell_of_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t c = static_cast<std::size_t>(cell_coord(x[3 * i], 0) +
-                                                     nc_[0] * (cell_coord(x[3 * i + 1], 1) + nc_[1] * cell_coord(x[3 * i + 2], 2)));
-      cell_of_[i] = static_cast<std::uint32_t>(c);
-      ++cell_start_[c + 1];
+  std::uint64_t cell_key(int cx, int cy, int cz) const {
+    return static_cast<std::uint64_t>(cx) +
+           static_cast<std::uint64_t>(nc_[0]) * (static_cast<std::uint64_t>(cy) + static_cast<std::uint64_t>(nc_[1]) * static_cast<std::uint64_t>(cz));
+  }
+  // Open addressing with linear probing; Fibonacci hashing spreads neighbouring keys.
+  std::size_t slot_of(std::uint64_t key) const { return static_cast<std::size_t>((key * 11400714819323198485ull) >> hash_shift_); }
+  std::uint32_t find_cell(std::uint64_t key) const {
+    for (std::size_t h = slot_of(key);; h = (h + 1) & hash_mask_) {
+      if (hash_cell_[h] == no_cell) return no_cell;
+      if (hash_key_[h] == key) return hash_cell_[h];
     }
-    for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  }
+
+  // Occupied cells numbered in the order of their first grain, each cell's grains in
+  // ascending index (the order the dense grid gave, so a grid that never coarsened builds
+  // the same list).
+  void bin(const double* x, std::size_t n) {
+    int bits = 4;
+    while ((std::size_t{1} << bits) < 2 * n) ++bits;
+    hash_key_.resize(std::size_t{1} << bits);
+    hash_cell_.assign(std::size_t{1} << bits, no_cell);
+    hash_mask_ = (std::size_t{1} << bits) - 1;
+    hash_shift_ = 64 - bits;
+    cell_of_.resize(n);
+    cell_start_.assign(1, 0);
+    std::uint32_t cells = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t key = cell_key(cell_coord(x[3 * i], 0), cell_coord(x[3 * i + 1], 1), cell_coord(x[3 * i + 2], 2));
+      std::size_t h = slot_of(key);
+      while (hash_cell_[h] != no_cell && hash_key_[h] != key) h = (h + 1) & hash_mask_;
+      if (hash_cell_[h] == no_cell) {
+        hash_key_[h] = key, hash_cell_[h] = cells++;
+        cell_start_.push_back(0);
+      }
+      cell_of_[i] = hash_cell_[h];
+      ++cell_start_[hash_cell_[h] + 1];
+    }
+    for (std::uint32_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_list_.resize(n);
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_list_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_list_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   std::vector<std::uint32_t> offsets_, nbr_;
   std::vector<std::uint8_t> image_;
+  struct alignas(64) ThreadRows {
+    std::vector<std::uint32_t> nbr;
+    std::vector<std::uint8_t> image;
+  };
+  std::vector<ThreadRows> parts_;  // build scratch, one per thread
+  std::vector<std::uint32_t> count_;
   std::array<Vec3, 27> shifts_{};
   std::array<int, 3> nc_{1, 1, 1};
   double origin_[3] = {0, 0, 0}, inv_h_[3] = {0, 0, 0};
-  std::vector<std::uint32_t> cell_start_, cell_of_, cell_list_;
+  std::vector<std::uint32_t> cell_start_, cell_of_, cell_list_, fill_;  // occupied cells and their grains
+  std::vector<std::uint64_t> hash_key_;  // cell index -> occupied cell number
+  std::vector<std::uint32_t> hash_cell_;
+  std::size_t hash_mask_ = 0;
+  int hash_shift_ = 60;
 };
 
 }  // namespace lesdem::dem

@@ -406,7 +406,10 @@ class System {
     }
     wrap_periodic(cfg_.domain, x, n, loops());
     const std::size_t old_n = list_.size();
-    OldContacts<history_type> old;
+    // The old list kept as a member: its buffers (and, through the swap, hist_'s) are
+    // reused from one rebuild to the next instead of allocated and faulted in anew.
+    OldContacts<history_type>& old = old_contacts_;
+    old.offsets.clear(), old.neighbors.clear(), old.history.clear();
     if constexpr (has_history) {
       if (old_n > 0) {
         old.offsets.assign(list_.offsets(), list_.offsets() + old_n + 1);
@@ -458,6 +461,7 @@ class System {
   particles_type p_;
   NeighborList list_;
   std::vector<history_type> hist_, wall_hist_;
+  OldContacts<history_type> old_contacts_;  // rebuild scratch
   std::vector<std::vector<std::uint32_t>> wall_cand_;
   std::vector<double> x_ref_;
   ContactPass<Contact, Rolling, has_rotation> contacts_pass_;
