@@ -145,4 +145,32 @@ static void BM_dem_neighbour_build(benchmark::State& st) {
 }
 BENCHMARK(BM_dem_neighbour_build)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same bed as the start of a barchan's outflow in the paper's channel (0.3 x 0.16 m
+// floor, x open, z periodic): one grain in a hundred moved downstream and across, spread
+// over the channel (the grains a dune sheds stream to the outlet), so the grains' box is
+// the channel's floor, 50 times the bed's.
+static void BM_dem_neighbour_build_streaming(benchmark::State& st) {
+  const Grains& s = bed(static_cast<std::size_t>(st.range(0)));
+  const auto& p = s.particles();
+  const std::size_t n = s.size();
+  std::vector<double> x(p.data<dem::field::Position>(), p.data<dem::field::Position>() + 3 * n);
+  std::vector<double> r(p.data<dem::field::Radius>(), p.data<dem::field::Radius>() + n);
+  const double bed_length = s.config().domain.hi.x();
+  for (std::size_t i = 0; i < n; i += 100) {
+    const double f = static_cast<double>(i) / static_cast<double>(n);
+    x[3 * i] = bed_length + (0.3 - bed_length) * f;
+    x[3 * i + 2] = std::fmod(0.16 * 37.0 * f, 0.16);
+  }
+  dem::Domain dom = s.config().domain;
+  dom.hi.x() = 0.3, dom.hi.z() = 0.16;
+  dom.periodic[0] = false;
+  dem::NeighborList list;
+  for (auto _ : st) list.build(x.data(), r.data(), n, dom, 1e-4);
+  counters(st, static_cast<double>(n), "grains/s");
+  st.counters["pairs_per_grain"] = static_cast<double>(list.num_pairs()) / static_cast<double>(n);
+  st.counters["cells_along_x"] = list.cells()[0];
+  st.counters["cells_along_z"] = list.cells()[2];
+}
+BENCHMARK(BM_dem_neighbour_build_streaming)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK_MAIN();
