@@ -7,8 +7,8 @@
 //
 // The cells are always one cut-off wide and only the occupied ones are stored (found by a
 // hash of the cell's index): grains that stream away along an open axis stretch the grid's
-// box, not its memory, and never coarsen it (a coarser cell holds many more candidates: at
-// the paper's scale, 3 x coarser cells meant ~30 x the distance tests per rebuild).
+// box, not its memory, and never coarsen it (a capped dense grid coarsened 1.6 x per axis
+// on the paper's floor: ~4 x the candidates per grain, a build twice as long).
 #pragma once
 #include <algorithm>
 #include <array>
