@@ -88,6 +88,8 @@ class Mpi {
   /// Sends `send` to rank `dest` and receives `recv` from rank `source` in one step
   /// (MPI_Sendrecv: no deadlock when every rank of a ring calls it at once). The message
   /// from `source` must hold exactly recv.size() values; throws lesdem::Error otherwise.
+  /// \param send the values sent to `dest`
+  /// \param recv the values received from `source`
   /// \param dest, source ranks in [0, size()); may be this rank
   /// \param tag in [0, 32767] (the smallest MPI_TAG_UB the standard allows)
   void sendrecv(std::span<const double> send, int dest, std::span<double> recv, int source, int tag) const {

@@ -27,6 +27,7 @@ struct Serial {
   void barrier() const {}                                 ///< nothing to wait for
 
   /// Copies `send` into `recv`: the only partner of rank 0 is rank 0.
+  /// \param send the values sent
   /// \param dest, source must be 0
   /// \param recv as many values as `send`
   /// \param tag any value >= 0
