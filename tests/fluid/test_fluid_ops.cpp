@@ -10,6 +10,8 @@
 
 #include "lesdem/fluid.hpp"
 
+#include "common/reference_laplacian.hpp"
+
 using namespace lesdem;
 using namespace lesdem::fluid;
 using Geo = grid::ChannelGrid<grid::GeometricStretching>;
@@ -22,19 +24,7 @@ void fill_random(Field& f, int ny_points, unsigned seed) {
     for (int j = 0; j < ny_points; ++j)
       for (int i = 0; i < f.nx(); ++i) f(i, j, k) = d(rng);
 }
-// Independent discrete div(w grad) with zero wall flux at cell centres, w = wc(j) in x and z,
-// wf(j) across y-face j (1 and 1: the Laplacian).
-double laplacian(const Geo& g, const Field& p, int i, int j, int k, const std::vector<double>* wc = nullptr,
-                 const std::vector<double>* wf = nullptr) {
-  const int nx = g.nx(), nz = g.nz(), ny = g.ny();
-  auto P = [&](int a, int b, int c) { return p(((a % nx) + nx) % nx, b, ((c % nz) + nz) % nz); };
-  const double w = wc ? (*wc)[j] : 1.0, wn = wf ? (*wf)[j + 1] : 1.0, ws = wf ? (*wf)[j] : 1.0;
-  double r = w * ((P(i + 1, j, k) - 2 * P(i, j, k) + P(i - 1, j, k)) / (g.dx() * g.dx()) +
-                  (P(i, j, k + 1) - 2 * P(i, j, k) + P(i, j, k - 1)) / (g.dz() * g.dz()));
-  const double fn = j < ny - 1 ? wn * (P(i, j + 1, k) - P(i, j, k)) / (g.yc(j + 1) - g.yc(j)) : 0.0;
-  const double fs = j > 0 ? ws * (P(i, j, k) - P(i, j - 1, k)) / (g.yc(j) - g.yc(j - 1)) : 0.0;
-  return r + (fn - fs) / g.dy(j);
-}
+using lesdem::testing::reference_laplacian;
 // max |phi - exact - c| / max |exact|, c the mean offset of the first row (the solver's gauge).
 double gauge_error(const Field& phi, const Field& exact, int ny) {
   const int nx = phi.nx(), nz = phi.nz();
@@ -65,7 +55,7 @@ TEMPLATE_TEST_CASE("FFT-tridiagonal Poisson solver is exact on a stretched grid"
   fill_random(exact, 24, 7);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < 24; ++j)
-      for (int i = 0; i < nx; ++i) phi(i, j, k) = laplacian(g, exact, i, j, k);
+      for (int i = 0; i < nx; ++i) phi(i, j, k) = reference_laplacian(g, exact, i, j, k);
   poisson::FftTridiagonal<TestType> solver(g);
   solver.solve(phi);
   const double err = gauge_error(phi, exact, 24);
@@ -82,7 +72,7 @@ TEST_CASE("FFT-tridiagonal solver with y-dependent weights is exact for div(w(y)
   fill_random(exact, 24, 11);
   for (int k = 0; k < 10; ++k)
     for (int j = 0; j < 24; ++j)
-      for (int i = 0; i < 12; ++i) phi(i, j, k) = laplacian(g, exact, i, j, k, &wc, &wf);
+      for (int i = 0; i < 12; ++i) phi(i, j, k) = reference_laplacian(g, exact, i, j, k, &wc, &wf);
   poisson::FftTridiagonal<> solver(g);
   solver.solve_weighted(phi, plain);  // no weights set yet: the Laplacian's inverse (rhs kept)
   solver.set_row_weights(wc, wf);

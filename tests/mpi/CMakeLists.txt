@@ -5,6 +5,7 @@
 add_executable(lesdem_tests_mpi mpi_main.cpp test_communicator.cpp test_slab_poisson.cpp)
 target_link_libraries(lesdem_tests_mpi PRIVATE lesdem::lesdem lesdem_warnings Catch2::Catch2)
 target_compile_options(lesdem_tests_mpi PRIVATE -Werror)
+target_include_directories(lesdem_tests_mpi PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # common/ helpers
 foreach(np IN ITEMS 1 2 4)
   add_test(NAME mpi.ranks_${np}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}

@@ -20,6 +20,8 @@
 #include "lesdem/grid.hpp"
 #include "lesdem/parallel.hpp"
 
+#include "common/reference_laplacian.hpp"
+
 using namespace lesdem;
 using namespace lesdem::fluid;
 using Geo = grid::ChannelGrid<grid::GeometricStretching>;
@@ -43,24 +45,12 @@ void fill_random(Field& f, unsigned seed) {
     for (int j = 0; j < f.ny(); ++j)
       for (int i = 0; i < f.nx(); ++i) f(i, j, k) = d(rng);
 }
-// Independent discrete div(w grad) with zero wall flux at cell centres (w = 1: the Laplacian),
-// periodic in x and z, on a whole-grid field.
-double laplacian(const Geo& g, const Field& p, int i, int j, int k, const std::vector<double>* wc = nullptr,
-                 const std::vector<double>* wf = nullptr) {
-  const int nx = g.nx(), nz = g.nz(), ny = g.ny();
-  auto P = [&](int a, int b, int c) { return p(((a % nx) + nx) % nx, b, ((c % nz) + nz) % nz); };
-  const double w = wc ? (*wc)[j] : 1.0, wn = wf ? (*wf)[j + 1] : 1.0, ws = wf ? (*wf)[j] : 1.0;
-  double r = w * ((P(i + 1, j, k) - 2 * P(i, j, k) + P(i - 1, j, k)) / (g.dx() * g.dx()) +
-                  (P(i, j, k + 1) - 2 * P(i, j, k) + P(i, j, k - 1)) / (g.dz() * g.dz()));
-  const double fn = j < ny - 1 ? wn * (P(i, j + 1, k) - P(i, j, k)) / (g.yc(j + 1) - g.yc(j)) : 0.0;
-  const double fs = j > 0 ? ws * (P(i, j, k) - P(i, j - 1, k)) / (g.yc(j) - g.yc(j - 1)) : 0.0;
-  return r + (fn - fs) / g.dy(j);
-}
+using lesdem::testing::reference_laplacian;
 Field apply(const Geo& g, const Field& p, const std::vector<double>* wc = nullptr, const std::vector<double>* wf = nullptr) {
   Field out(g.nx(), g.ny(), g.nz(), Staggering::centre);
   for (int k = 0; k < g.nz(); ++k)
     for (int j = 0; j < g.ny(); ++j)
-      for (int i = 0; i < g.nx(); ++i) out(i, j, k) = laplacian(g, p, i, j, k, wc, wf);
+      for (int i = 0; i < g.nx(); ++i) out(i, j, k) = reference_laplacian(g, p, i, j, k, wc, wf);
   return out;
 }
 // This rank's planes of a whole-grid field, ghosts set to `ghost`.
