@@ -4,10 +4,11 @@ of the dune's measures per scene: each realisation, and per scene the mean and r
 t_c, L, W and L_h over the realisations; the paired differences (same seed, same flow after
 the seed) say whether a scene moves the dune beyond the realisations' spread.
 
-    /usr/bin/python3 scripts/barchan_scenes_report.py RUNS OUT_DIR
+    /usr/bin/python3 scripts/barchan_scenes_report.py RUNS OUT_DIR [NAME]
 
-writes OUT_DIR/scenes.{csv,json}, prints the table and, with matplotlib, plots C against the
-measured Shields number per scene beside the paper's case 1 (OUT_DIR/celerity_vs_shields.png).
+writes OUT_DIR/NAME.{csv,json} (NAME: scenes by default), prints the table and, for the scenes
+table with matplotlib, plots C against the measured Shields number per scene beside the paper's
+case 1 (OUT_DIR/celerity_vs_shields.png). scripts/barchan-sleep uses NAME = sleep.
 """
 import csv
 import glob
@@ -22,14 +23,15 @@ import plot_lib  # noqa: E402
 KEYS = [("theta_imposed", "theta imposed", 1.0), ("celerity", "C (mm/s)", 1e3), ("t_c", "t_c (s)", 1.0), ("L_eq_over_Ldrag", "L_eq / L_drag", 1.0),
         ("W_eq_over_Ldrag", "W_eq / L_drag", 1.0), ("Lh_eq_over_Ldrag", "L_h,eq / L_drag", 1.0),
         ("t_horns_over_tc", "horns first (t / t_c)", 1.0), ("shields_measured", "theta", 1.0),
-        ("grains_final", "grains left", 1.0), ("seconds_per_simulated_second", "wall s per simulated s", 1.0)]
+        ("grains_final", "grains left", 1.0), ("plane_crossings", "plane crossings", 1.0),
+        ("seconds_per_simulated_second", "wall s per simulated s", 1.0), ("asleep_fraction", "asleep", 1.0)]
 
 
 def num(x):
     return x if isinstance(x, (int, float)) and x == x else float("nan")
 
 
-def main(runs, out_dir):
+def main(runs, out_dir, name="scenes"):
     rows = []
     for f in sorted(glob.glob(os.path.join(runs, "*", "*_*", "summary.json"))):
         s = json.load(open(f))
@@ -39,6 +41,9 @@ def main(runs, out_dir):
              "t_after_seed": s["parameters"].get("t_after_seed"), "u_bulk": s["parameters"].get("u_bulk")}
         for k, _, scale in KEYS:
             r[k] = num(s.get(k)) * scale
+        # Grains through the flux planes, all planes and intervals (the paper's Fig. 13 counts).
+        crossings = s.get("grains_crossing_planes")
+        r["plane_crossings"] = float(sum(sum(c) if isinstance(c, list) else c for c in crossings)) if isinstance(crossings, list) else float("nan")
         # The Shields number of the flow imposed on the pile (the spin-up's u*), the paper's theta.
         pr = s["parameters"]
         r["theta_imposed"] = num(s.get("u_tau_spinup")) ** 2 / ((pr.get("rho_p", 2500.0) / 1000.0 - 1.0) * 9.81 * pr.get("d", 5e-4))
@@ -62,11 +67,11 @@ def main(runs, out_dir):
         ref = [q for q in rows if q["series"] == r["series"] and q["scene"] == "paper" and q["seed"] == r["seed"]]
         r["celerity_over_paired_paper"] = r["celerity"] / ref[0]["celerity"] if ref and ref[0]["celerity"] > 0 else float("nan")
     os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(out_dir, "scenes.csv"), "w", newline="") as fh:
+    with open(os.path.join(out_dir, name + ".csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    with open(os.path.join(out_dir, "scenes.json"), "w") as fh:
+    with open(os.path.join(out_dir, name + ".json"), "w") as fh:
         json.dump({"runs": rows, "scenes": summary}, fh, indent=1)
     print("| series, scene | realisations | " + " | ".join(label for _, label, _ in KEYS) + " |")
     print("|---" * (len(KEYS) + 2) + "|")
@@ -77,7 +82,7 @@ def main(runs, out_dir):
         if r["scene"] != "paper":
             print("%s %s seed %d: C / paired paper C = %.3f" % (r["series"], r["scene"], r["seed"], r["celerity_over_paired_paper"]))
 
-    if not plot_lib.have_matplotlib("the celerity figure"):
+    if name != "scenes" or not plot_lib.have_matplotlib("the celerity figure"):
         return
     import matplotlib.pyplot as plt  # the Agg backend: set by have_matplotlib
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
@@ -100,6 +105,6 @@ def main(runs, out_dir):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main(*sys.argv[1:])

@@ -42,6 +42,8 @@ struct Params {
   // scene (paper | cfdem), min_void_fraction, drag_response, added_mass, coulomb_limit. The
   // rolling resistance stays with scene=cfdem: without it the pile pours into a flat mound.
   lesdem::examples::CouplingChoices choice;
+  // Sleeping grains in the coupled phase (dem/sleeping.hpp; off: every grain every step).
+  lesdem::dem::Sleeping sleep{};
   double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
   // pile
@@ -176,6 +178,11 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
   p.forces = cl.get_string("forces", p.forces);
   if (p.forces != "paper" && p.forces != "paper+lift") throw lesdem::Error("--set forces", p.forces, "paper, paper+lift");
   p.choice = lesdem::examples::CouplingChoices::read(cl, false);
+  p.sleep.enabled = cl.get_int("sleep", p.sleep.enabled ? 1 : 0, 0, 1) != 0;
+  D("sleep_speed", p.sleep.sleep_speed, {1e-9, 1.0}), D("wake_speed", p.sleep.wake_speed, {1e-9, 1.0});
+  D("sleep_force_change", p.sleep.force_change, {1e-6, 1e3}), D("quiet_time", p.sleep.quiet_time, {1e-5, 1e3});
+  p.sleep.check_interval = cl.get_int("sleep_check", p.sleep.check_interval, 1LL, 100'000LL);
+  p.sleep = p.sleep.validated();
   if (p.choice.scene == "cfdem" && (p.forces != "paper" || p.equations != "incompressible"))
     throw lesdem::Error("--set scene", p.choice.scene, "paper (cfdem takes forces=paper, equations=incompressible)");
   if (p.forces == "paper+lift" && p.equations != "incompressible")
@@ -214,6 +221,8 @@ lesdem::io::JsonObject parameters_json(const Params& p) {
   j.set("t_spinup", p.t_spinup).set("spinup_seed", p.spinup_seed).set("t_after_seed", p.t_after_seed).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
   j.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
   j.set("bed_bin", p.bed_bin).set("threshold", p.threshold).set("cfl", p.cfl).set("seed", p.seed);
+  j.set("sleep", p.sleep.enabled).set("sleep_speed", p.sleep.sleep_speed).set("wake_speed", p.sleep.wake_speed);
+  j.set("sleep_force_change", p.sleep.force_change).set("quiet_time", p.sleep.quiet_time).set("sleep_check", p.sleep.check_interval);
   return j;
 }
 

@@ -41,6 +41,7 @@ struct Outcome {
   double u_tau_final = 0, tau_final = 0, u_bulk_final = 0;  ///< m/s, m^2/s^2, m/s
   double sec_per_sim_sec = 0, median_step = 0, session_wall = 0;
   long long dem_rebuilds = 0;            ///< DEM neighbour-list builds, all sessions
+  double asleep_fraction = 0;            ///< mean fraction of grains asleep over this session's coupled intervals
   double dem_rebuild_seconds = 0;        ///< wall s in those builds, this session
   FixedBedResult fixed;
   SceneAdvice advice;
@@ -118,7 +119,7 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
   j.set("spinup_wall_seconds", spin.wall).set("spinup_reused", spin.reused).set("spinup_seeded", spin.seeded).set("pour_wall_seconds", rec.pour_wall);
   j.set("t_hold", p.t_hold).set("hold_wall_seconds", rec.hold_wall).set("hold_max_grain_displacement_m", rec.hold_disp);
   j.set("coupled_wall_seconds", rec.wall_coupled).set("coupled_steps", rec.steps_coupled);
-  j.set("median_step_seconds", o.median_step).set("dem_rebuilds", o.dem_rebuilds).set("dem_rebuild_seconds_this_session", o.dem_rebuild_seconds).set("threads", max_threads());
+  j.set("median_step_seconds", o.median_step).set("dem_rebuilds", o.dem_rebuilds).set("asleep_fraction", o.asleep_fraction).set("dem_rebuild_seconds_this_session", o.dem_rebuild_seconds).set("threads", max_threads());
   j.set("shields_advisor", o.advice.shields).set("galileo", o.advice.galileo).set("impact_number", o.advice.impact_number);
   for (const auto& [name, sec] : o.timers) timers.set(name + "_s", sec);
   j.set("phase_seconds_this_session", timers);

@@ -128,6 +128,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   if (resuming) {
     state.emplace(resume_dir / "state.bin");
     bx::check_resumable(*state, p);
+    grains.set_sleeping(p.sleep);  // before the load, which restores who sleeps (a run may change it on resume)
     sim.load(*state);
     rec.load(*state);
     spin.wall = rec.spinup_wall, spin.u_tau = rec.spinup_u_tau, spin.time = rec.spinup_time;
@@ -141,6 +142,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   if (!resuming) {  // Phase 2: the pour in still water; phase 3 starts with the spin-up field imposed on it
     bx::pour_and_impose(sim, p, rec, pile_file, spin.file, gravity, popt);
     rec.spinup_wall = spin.wall, rec.spinup_u_tau = spin.u_tau, rec.spinup_time = spin.time;
+    grains.set_sleeping(p.sleep);  // the coupled phase only: the pour is the paper's, every grain simulated
   }
 
   // The measurements: the settled pile (also on resume), then the study of the coupled run.
@@ -160,11 +162,14 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   const long long steps_at_start = rec.steps_coupled;
   auto t_rel = [&](const Scene& s) { return s.time() - rec.t0; };
   double session_end = -1.0;  // wall clock at the end of the coupled run
+  double asleep_sum = 0.0;    // the asleep fraction summed over this session's intervals
+  long long asleep_samples = 0;
   auto coupled_wall = [&] { return rec.wall_coupled + ((session_end > 0 ? session_end : ld::wall_seconds()) - session_wall0); };
   auto intervals = [&](Scene& s) {  // every coupling interval: forces, tracked grain, flux planes
     step_wall.push_back(ld::wall_seconds() - wall_mark);
     ++rec.steps_coupled;
     study.interval(grains.particles(), t_rel(s), s.last_dt());
+    if (p.sleep.enabled) asleep_sum += static_cast<double>(grains.sleeping_count()) / static_cast<double>(std::max<std::size_t>(1, grains.size())), ++asleep_samples;
   };
   auto frames = ld::every(p.frame_dt, [&](Scene& s) {  // bed map, dune, tracks, time series
     study.frame(grains, t_rel(s));
@@ -180,7 +185,8 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
     std::string cg;
     if constexpr (Scene::fluid_type::volume_averaged) cg = "  cg " + std::to_string(s.fluid().pressure_iterations());
     progress.update(t_rel(s), s.steps(), "t/t_c = " + bx::detail::num(t_rel(s) / tc_est, "%.3f") + "  " + bx::detail::num(steps_s) + " steps/s  grains " +
-                                             std::to_string(grains.size()) + "  rebuilds " + std::to_string(grains.rebuild_count()) + cg);
+                                             std::to_string(grains.size()) + "  rebuilds " + std::to_string(grains.rebuild_count()) +
+                                             (p.sleep.enabled ? "  asleep " + std::to_string(grains.sleeping_count()) : std::string()) + cg);
   };
   auto save_state = [&] {  // the whole scene, the measurements and the run's record
     rec.next_frame = frames.next, rec.next_vtk = vtk.next, rec.next_vtk_fluid = vtk_fluid.next;
@@ -223,6 +229,7 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   o.stopped_early = stopped_early, o.t_final = t_final, o.t_end = p.t_end;
   o.advice = advice;
   bx::record_costs(o, sim, sec_per_sim_sec, ex::median(step_wall), ld::wall_seconds() - wall_start);
+  o.asleep_fraction = asleep_samples > 0 ? asleep_sum / static_cast<double>(asleep_samples) : 0.0;
   const auto summary = bx::write_summary_and_report(p, bx::parameters_json(p), rec, spin, o, out);
   ex::run_python_plot("lesdem-barchan", LESDEM_BARCHAN_PLOT_SCRIPT, "'" + out.string() + "' '" + LESDEM_SCRIPTS_DIR + "'", quiet);
   if (!quiet) std::cout << summary.str() << "\n";
@@ -240,7 +247,8 @@ int main(int argc, char** argv) {
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n"
       "  scene (paper | cfdem) min_void_fraction drag_response (parcel | held) added_mass (full | fluid)\n"
-      "  drag_velocity (interpolated | cells) coulomb_limit (spring | total)\n",
+      "  drag_velocity (interpolated | cells) coulomb_limit (spring | total)\n"
+      "  sleep (0 | 1) sleep_speed wake_speed sleep_force_change quiet_time sleep_check\n",
       [](const ld::io::CommandLine& cl) {
         const Params p = bx::make_preset(cl);
         cl.check_all_used();

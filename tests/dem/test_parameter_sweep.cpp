@@ -96,7 +96,22 @@ TEST_CASE("dem parameter sweep: SystemConfig, Domain, PlaneWall, Outflow", "[dem
        sw::integer<C>("dem.resort_interval", &C::resort_interval, sw::negative),  // 0 = never
        sw::real<C>("dem.dt_safety", &C::dt_safety, sw::non_finite | sw::negative | sw::zero | sw::huge),
        sw::flag<C>("allow_unsafe_dt", &C::allow_unsafe_dt),
-       sw::integer<C>("parallel_threshold", &C::parallel_threshold, sw::none)});
+       sw::integer<C>("parallel_threshold", &C::parallel_threshold, sw::none),
+       sw::custom<C>("sleep", [](C&, sw::Bad) {}, sw::none, sw::none)});  // swept below
+
+  // Sleeping (enabled): positive speeds with wake >= sleep, a positive load change and quiet
+  // time, a check interval >= 1
+  using Z = dem::Sleeping;
+  auto with_sleep = [&](const Z& z) { C c = valid; c.sleep = z; build(c); };
+  Z on;
+  on.enabled = true;
+  sw::aggregate<Z>("Sleeping", on, with_sleep,
+                   {sw::flag<Z>("enabled", &Z::enabled),
+                    sw::real<Z>("dem.sleep.sleep_speed", &Z::sleep_speed, sw::not_positive | sw::huge),  // huge: above wake_speed
+                    sw::real<Z>("dem.sleep.wake_speed", &Z::wake_speed, sw::not_positive | sw::tiny),   // tiny: below sleep_speed
+                    sw::real<Z>("dem.sleep.force_change", &Z::force_change, sw::not_positive),
+                    sw::real<Z>("dem.sleep.quiet_time", &Z::quiet_time, sw::not_positive),
+                    sw::integer<Z>("dem.sleep.check_interval", &Z::check_interval, sw::negative | sw::zero)});
 
   // Domain: finite corners; hi > lo on the periodic axes (x here)
   using D = dem::Domain;

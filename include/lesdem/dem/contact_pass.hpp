@@ -7,6 +7,7 @@
 // deterministic for a given thread count.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "lesdem/dem/detail/pair_geometry.hpp"
 #include "lesdem/dem/neighbor_list.hpp"
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
+#include "lesdem/dem/sleeping.hpp"
 
 namespace lesdem::dem {
 
@@ -52,13 +54,29 @@ class ContactPass {
   /// number of touching pairs.
   std::size_t run(const GrainColumns& g, const NeighborList& list, history_type* hist, const Contact& law,
                   const Rolling& rolling, double dt, int nt, double* F, double* T) {
+    return run(g, PairRows::all(list), list.shifts(), hist, law, rolling, dt, nt, F, T);
+  }
+
+  /// The same over the pairs `pr` names (a subset of a list whose periodic shifts are `sh`;
+  /// hist is indexed by list entry): grains of no evaluated pair get zero force.
+  std::size_t run(const GrainColumns& g, const PairRows& pr, const std::array<Vec3, 27>& sh, history_type* hist, const Contact& law,
+                  const Rolling& rolling, double dt, int nt, double* F, double* T) {
     const std::size_t n = g.n;
     std::fill(F, F + 3 * n, 0.0);
     if constexpr (Rotation) std::fill(T, T + 3 * n, 0.0);
-    const Kernel kernel{g, list, hist, law, rolling, dt};
+    if (pr.rows) return run_rows<true>(g, pr, sh, hist, law, rolling, dt, nt, F, T);
+    return run_rows<false>(g, pr, sh, hist, law, rolling, dt, nt, F, T);
+  }
+
+ private:
+  template <bool Subset>
+  std::size_t run_rows(const GrainColumns& g, const PairRows& pr, const std::array<Vec3, 27>& sh, history_type* hist, const Contact& law,
+                       const Rolling& rolling, double dt, int nt, double* F, double* T) {
+    const std::size_t n = g.n;
+    const Kernel kernel{g, pr, sh, hist, law, rolling, dt};
     if (nt == 1) {
       std::size_t nc = 0;
-      kernel.rows(0, n, F, T, nc);
+      kernel.template rows<Subset>(0, pr.count, F, T, nc);
       return nc;
     }
     fbuf_.resize(static_cast<std::size_t>(nt));
@@ -66,28 +84,28 @@ class ContactPass {
     range_.assign(static_cast<std::size_t>(nt), {0, 0});
     nc_.assign(static_cast<std::size_t>(nt), 0);  // kept: no allocation per force evaluation
     auto& nc = nc_;
-    lesdem::parallel_blocks("lesdem::dem::contact", 0, static_cast<std::ptrdiff_t>(n), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
+    lesdem::parallel_blocks("lesdem::dem::contact", 0, static_cast<std::ptrdiff_t>(pr.count), [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       const auto ts = static_cast<std::size_t>(t);
       if (t == 0) {
-        kernel.rows(static_cast<std::size_t>(b), static_cast<std::size_t>(e), F, T, nc[0]);
+        kernel.template rows<Subset>(static_cast<std::size_t>(b), static_cast<std::size_t>(e), F, T, nc[0]);
         return;
       }
-      std::size_t hi = static_cast<std::size_t>(e);
-      const std::uint32_t* off = list.offsets();
-      const std::uint32_t* nb = list.neighbors();
-      for (std::uint32_t k = off[b]; k < off[e]; ++k) hi = std::max<std::size_t>(hi, nb[k] + 1);
-      range_[ts] = {static_cast<std::size_t>(b), hi};
+      if (b == e) return;  // no rows: range_[t] stays empty
+      const std::size_t lo = pr.grain(static_cast<std::size_t>(b));
+      std::size_t hi = pr.grain(static_cast<std::size_t>(e - 1)) + 1;
+      for (std::uint32_t k = pr.off[b]; k < pr.off[e]; ++k) hi = std::max<std::size_t>(hi, pr.nb[k] + 1);
+      range_[ts] = {lo, hi};
       auto& fb = fbuf_[ts];
       if (fb.size() < 3 * n) fb.resize(3 * n);
-      std::fill(fb.begin() + 3 * b, fb.begin() + static_cast<std::ptrdiff_t>(3 * hi), 0.0);
+      std::fill(fb.begin() + static_cast<std::ptrdiff_t>(3 * lo), fb.begin() + static_cast<std::ptrdiff_t>(3 * hi), 0.0);
       double* tb = nullptr;
       if constexpr (Rotation) {
         auto& tv = tbuf_[ts];
         if (tv.size() < 3 * n) tv.resize(3 * n);
-        std::fill(tv.begin() + 3 * b, tv.begin() + static_cast<std::ptrdiff_t>(3 * hi), 0.0);
+        std::fill(tv.begin() + static_cast<std::ptrdiff_t>(3 * lo), tv.begin() + static_cast<std::ptrdiff_t>(3 * hi), 0.0);
         tb = tv.data();
       }
-      kernel.rows(static_cast<std::size_t>(b), static_cast<std::size_t>(e), fb.data(), tb, nc[ts]);
+      kernel.template rows<Subset>(static_cast<std::size_t>(b), static_cast<std::size_t>(e), fb.data(), tb, nc[ts]);
     });
     detail::GrainLoops{nt}.for_each("lesdem::dem::contact_reduce", 0, static_cast<std::ptrdiff_t>(n), [&](std::ptrdiff_t pi) {
       const auto p = static_cast<std::size_t>(pi);
@@ -107,7 +125,6 @@ class ContactPass {
     return tot;
   }
 
- private:
   /// Touching pairs found by a scan of the list, then evaluated by one vectorised loop and
   /// added to the grains by a scalar one. In a dense bed about half the entries touch, at
   /// random: the scan is branch-free (every entry is written to the next slot, which only
@@ -124,28 +141,34 @@ class ContactPass {
   /// One pass's inputs, and the three loops over list rows.
   struct Kernel {
     const GrainColumns& g;
-    const NeighborList& list;
+    const PairRows& list;
+    const std::array<Vec3, 27>& sh;
     history_type* hist;
     Contact law;
     Rolling rolling;
     double dt;
 
-    /// Contact forces of list rows [b, e) added to F (and torques to T); nc += touching pairs.
+    /// Contact forces of rows [b, e) added to F (and torques to T); nc += touching pairs.
+    /// Subset: rows and entries are mapped (PairRows::rows, entry); otherwise identities.
+    template <bool Subset>
     void rows(std::size_t b, std::size_t e, double* F, double* T, std::size_t& nc) const {
       const double* x = g.x;
       const double* rad = g.radius;
-      const std::uint32_t* off = list.offsets();
-      const std::uint32_t* nb = list.neighbors();
-      const std::uint8_t* img = list.images();
-      const auto& sh = list.shifts();
+      const std::uint32_t* off = list.off;
+      const std::uint32_t* nb = list.nb;
+      const std::uint8_t* img = list.img;
       PairBatch batch;
       int q = 0;
       std::size_t count = 0;
-      for (std::size_t i = b; i < e; ++i) {
+      for (std::size_t r = b; r < e; ++r) {
+        std::size_t i = r;
+        if constexpr (Subset) i = list.rows[r];
         const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2], ri = rad[i];
-        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-          const std::size_t j = nb[k];
-          const detail::Separation s = detail::separation(xi0, xi1, xi2, x + 3 * j, sh[img[k]]);
+        for (std::uint32_t kk = off[r]; kk < off[r + 1]; ++kk) {
+          std::uint32_t k = kk;
+          if constexpr (Subset) k = list.entry[kk];
+          const std::size_t j = nb[kk];
+          const detail::Separation s = detail::separation(xi0, xi1, xi2, x + 3 * j, sh[img[kk]]);
           batch.i[q] = static_cast<std::uint32_t>(i), batch.j[q] = static_cast<std::uint32_t>(j), batch.k[q] = k;
           batch.d[0][q] = s.d[0], batch.d[1][q] = s.d[1], batch.d[2][q] = s.d[2], batch.r2[q] = s.r2;
           if constexpr (has_history) {  // a pair that does not touch forgets; one that does

@@ -41,6 +41,7 @@
 #include "lesdem/dem/rolling/none.hpp"
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
 #include "lesdem/dem/rotation.hpp"
+#include "lesdem/dem/sleeping.hpp"
 #include "lesdem/dem/system_config.hpp"
 #include "lesdem/dem/velocity_verlet.hpp"
 #include "lesdem/dem/wall_contacts.hpp"
@@ -90,6 +91,8 @@ class System {
     require_non_negative("dem.skin", cfg_.skin);
     require_at_least("dem.resort_interval", cfg_.resort_interval, 0);
     require_in_range("dem.dt_safety", cfg_.dt_safety, 0.0, 1.0, {false, true});
+    cfg_.sleep = cfg_.sleep.validated();
+    sleep_.configure(cfg_.sleep, 0);
   }
 
   particles_type& particles() { return p_; }              ///< the grains (storage order)
@@ -110,6 +113,16 @@ class System {
   const NeighborList& neighbor_list() const { return list_; }  ///< the Verlet list of the last build
   const OutflowRecord& outflow() const { return outflow_; }    ///< grains removed by the outflow face
   const Vec3& gravity() const { return cfg_.gravity; }  ///< m/s^2
+  /// Turns sleeping grains on or off between steps (validated: throws lesdem::Error, nothing
+  /// changed); turning it off wakes every grain.
+  void set_sleeping(const Sleeping& s) {
+    cfg_.sleep = s.validated();
+    sleep_.configure(cfg_.sleep, p_.size());
+  }
+  /// Grains asleep now (0 when sleeping is off).
+  std::size_t sleeping_count() const { return sleep_.enabled() ? sleep_.sleeping() : 0; }
+  /// 1 per sleeping grain (storage order), or null when sleeping is off.
+  const std::uint8_t* asleep() const { return sleep_.asleep(); }
   /// Sets gravity, m/s^2 (e.g. buoyant weight); throws lesdem::Error for a NaN or infinite component.
   void set_gravity(const Vec3& g) {
     require_finite_gravity(g);
@@ -156,6 +169,7 @@ class System {
     }
     if constexpr (has_history) wall_hist_.resize(p_.size() * cfg_.walls.size());
     x_ref_.resize(3 * p_.size());
+    sleep_.resize(p_.size());
     list_valid_ = false;
     crit_valid_ = false;
     return i;
@@ -206,13 +220,15 @@ class System {
       add_external_forces(ext);
       forces_valid_ = true;
     }
+    const std::uint8_t* frozen = sleep_.asleep();  // null unless sleeping is on
     const DriftExtent moved = kick_and_drift<has_rotation>(0.5 * dt, dt, kick_columns(), p_.template data<field::Position>(), x_ref_.data(),
-                                                          cfg_.gravity, ext, cfg_.outflow.enabled ? cfg_.outflow.axis : -1, loops());
+                                                          cfg_.gravity, ext, cfg_.outflow.enabled ? cfg_.outflow.axis : -1, loops(), frozen);
     if (!list_valid_ || 4.0 * moved.disp2 > skin_ * skin_) rebuild(nullptr);
     compute_forces();
-    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), cfg_.gravity, ext, loops());
+    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), cfg_.gravity, ext, loops(), frozen, sleep_.load());
     time_ += dt;
     ++steps_;
+    if (sleep_.due(steps_)) check_sleep();
     end_of_step(cfg_.outflow.enabled && moved.lead > cfg_.outflow.position);
   }
 
@@ -246,6 +262,7 @@ class System {
     w.put(prefix + "outflow.ids", outflow_.ids);
     w.put(prefix + "outflow.masses", outflow_.masses);
     w.put(prefix + "outflow.times", outflow_.times);
+    sleep_.save(w, prefix);
   }
   /// Restores a state written by save() (throws lesdem::Error on a missing or damaged record).
   template <class Reader>
@@ -280,6 +297,7 @@ class System {
     outflow_.ids = r.template get_vector<std::uint64_t>(prefix + "outflow.ids");
     outflow_.masses = r.template get_vector<double>(prefix + "outflow.masses");
     outflow_.times = r.template get_vector<double>(prefix + "outflow.times");
+    sleep_.load(r, prefix, p_.size());
     crit_valid_ = false;
     reordered_ = false;
   }
@@ -294,7 +312,10 @@ class System {
     [[maybe_unused]] history_type* hist = nullptr;
     if constexpr (has_history) hist = hist_.data();
     const GrainColumns g = columns();
-    contacts_ = contacts_pass_.run(g, list_, hist, law_, rolling_, dt_, threads(), F, T);
+    if (sleep_.enabled())  // pairs of two sleepers are not evaluated
+      contacts_ = contacts_pass_.run(g, sleep_.pairs(list_), list_.shifts(), hist, law_, rolling_, dt_, threads(), F, T);
+    else
+      contacts_ = contacts_pass_.run(g, list_, hist, law_, rolling_, dt_, threads(), F, T);
     [[maybe_unused]] history_type* wall_hist = nullptr;
     if constexpr (has_history) wall_hist = wall_hist_.data();
     for (std::size_t w = 0; w < cfg_.walls.size(); ++w)
@@ -392,6 +413,20 @@ class System {
     return c;
   }
 
+  /// Sleep and wake decisions (sleeping.hpp) at the current state.
+  void check_sleep() {
+    SleepCheckInputs in;
+    in.x = p_.template data<field::Position>();
+    in.v = p_.template data<field::Velocity>();
+    if constexpr (has_rotation) in.omega = p_.template data<field::Omega>();
+    in.radius = p_.template data<field::Radius>();
+    in.mass = p_.template data<field::Mass>();
+    in.n = p_.size();
+    in.gravity = cfg_.gravity.norm();
+    in.dt = dt_;
+    sleep_.check(in, list_);
+  }
+
   /// Rebuilds list, wall candidates and carries histories. new_to_old maps current indices to
   /// the indices the old list used (nullptr: same indices, grains past the old size are new).
   void rebuild(const std::vector<std::size_t>* new_to_old) {
@@ -427,6 +462,7 @@ class System {
     if constexpr (has_history) wall_hist = wall_hist_.data();
     find_wall_candidates(cfg_.walls, g, skin_, wall_cand_, wall_hist, loops());
     x_ref_.assign(x, x + 3 * n);
+    sleep_.invalidate_pairs();
     list_valid_ = true;
     ++rebuilds_;
     rebuild_seconds_ += wall_seconds() - t0;
@@ -449,6 +485,7 @@ class System {
     p_.permute(new_to_old);
     if constexpr (has_history) permute_wall_histories(wall_hist_, new_to_old, cfg_.walls.size());
     x_ref_.resize(3 * p_.size());
+    sleep_.permute(new_to_old);
     rebuild(&new_to_old);
     perm_ = std::move(new_to_old);
     reordered_ = true;
@@ -465,6 +502,7 @@ class System {
   std::vector<std::vector<std::uint32_t>> wall_cand_;
   std::vector<double> x_ref_;
   ContactPass<Contact, Rolling, has_rotation> contacts_pass_;
+  SleepState sleep_;
   OutflowRecord outflow_;
   std::vector<std::size_t> perm_;
   double time_ = 0.0, dt_ = 0.0, skin_ = 0.0, rebuild_seconds_ = 0.0;

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SystemConfig: the run-time configuration of a DEM scene (box, walls, outflow, gravity,
-// neighbour skin, re-sort schedule, time-step safety), validated by System's constructor.
+// neighbour skin, re-sort schedule, time-step safety, sleeping grains), validated by System's constructor.
 #pragma once
 #include <cstddef>
 #include <vector>
 
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/domain.hpp"
+#include "lesdem/dem/sleeping.hpp"
 
 namespace lesdem::dem {
 
@@ -23,6 +24,9 @@ struct SystemConfig {
   /// Scenes with fewer grains run their loops on one thread (starting an OpenMP team costs
   /// more than it saves). Results stay deterministic for a given thread count either way.
   std::size_t parallel_threshold = 4096;
+  /// Grains that stay quiet stop being simulated until something moves them (off by default;
+  /// see sleeping.hpp).
+  Sleeping sleep{};
 };
 
 }  // namespace lesdem::dem

@@ -7,6 +7,7 @@
 // columns read once.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "lesdem/core/vec3.hpp"
@@ -39,9 +40,11 @@ void add_external_forces(External& ext, double* F, std::size_t n, detail::GrainL
   }
 }
 
-/// Half kick of grain i by h seconds: v += h a (drag implicit), w += h T / I.
+/// Half kick of grain i by h seconds: v += h a (drag implicit), w += h T / I. With `load`
+/// (sleeping grains on), load[3 i..] = fext + m_eff k u: the fluid's load on the grain at rest.
 template <bool Rotation, class External>
-inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3& g, External& ext) {
+inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3& g, External& ext, double* load = nullptr,
+                       const Vec3& fext = Vec3::Zero()) {
   const double* F = c.force;
   const double* m = c.mass;
   // Scalar components, no Vec3 temporaries: GCC spills those to the stack in pieces and
@@ -65,8 +68,12 @@ inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3
       vi[d] = vn;
     }
     ext.add_drag_impulse(i, j);
+    if (load)
+      for (int d = 0; d < 3; ++d) load[3 * i + d] = fext[d] + me * k * u[d];
   } else {
     for (int d = 0; d < 3; ++d) vi[d] += h * a[d];
+    if (load)
+      for (int d = 0; d < 3; ++d) load[3 * i + d] = fext[d];
   }
   if constexpr (Rotation) {
     const double s = h / c.inertia[i];
@@ -74,18 +81,45 @@ inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3
   }
 }
 
+/// A sleeping grain's half kick: it stays at rest (v = w = 0) and the fluid still feels it as
+/// a grain at rest (drag impulse m_eff h k u); with `load`, its fluid load as in kick_grain.
+template <bool Rotation, class External>
+inline void hold_grain(std::size_t i, double h, const KickColumns& c, External& ext, double* load, const Vec3& fext) {
+  for (int d = 0; d < 3; ++d) c.v[3 * i + d] = 0.0;
+  if constexpr (Rotation)
+    for (int d = 0; d < 3; ++d) c.omega[3 * i + d] = 0.0;
+  Vec3 f = fext;
+  if constexpr (External::has_drag) {
+    double me = c.mass[i];
+    if constexpr (External::has_added_mass) me = ext.effective_mass(i);
+    const double k = ext.drag_rate(i);
+    const Vec3 u = ext.drag_velocity(i);
+    ext.add_drag_impulse(i, Vec3(h * k * me * u));
+    f += me * k * u;
+  } else {
+    (void)h, (void)ext;
+  }
+  if (load)
+    for (int d = 0; d < 3; ++d) load[3 * i + d] = f[d];
+}
+
 /// The hook's explicit force added to F, then the half kick, grain by grain in one pass (the
 /// same arithmetic as add_external_forces followed by a kick: both touch grain i only).
+/// frozen (null: none) marks sleeping grains, which are held (hold_grain); load (null: not
+/// wanted) receives every grain's fluid load.
 template <bool Rotation, class External>
-void force_and_half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops) {
+void force_and_half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops,
+                         const std::uint8_t* frozen = nullptr, double* load = nullptr) {
   double* F = c.force;
   loops.for_each("lesdem::dem::force_kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t ii) {
     const auto i = static_cast<std::size_t>(ii);
+    Vec3 f = Vec3::Zero();
     if constexpr (External::has_force) {
-      const Vec3 f = ext.force(i);
+      f = ext.force(i);
       for (int d = 0; d < 3; ++d) F[3 * i + d] += f[d];
     }
-    kick_grain<Rotation>(i, h, c, g, ext);
+    if (frozen && frozen[i]) return hold_grain<Rotation>(i, h, c, ext, load, f);
+    kick_grain<Rotation>(i, h, c, g, ext, load, f);
   });
 }
 
@@ -110,16 +144,22 @@ inline double drift_grain(std::size_t i, double dt, double* x, const double* v, 
 /// The first half kick (h) and the drift (dt) of velocity Verlet, grain by grain in one
 /// pass (a kick, then x += dt v), with the extent of the move;
 /// `lead_axis` < 0: no outflow axis to watch.
+/// frozen (null: none) marks sleeping grains: held, not moved.
 template <bool Rotation, class External>
 DriftExtent kick_and_drift(double h, double dt, const KickColumns& c, double* x, const double* x_ref, const Vec3& g,
-                           External& ext, int lead_axis, detail::GrainLoops loops) {
+                           External& ext, int lead_axis, detail::GrainLoops loops, const std::uint8_t* frozen = nullptr) {
   const DriftExtent none{};
   return loops.reduce("lesdem::dem::kick_drift", 0, static_cast<std::ptrdiff_t>(c.n), none,
       [&](std::ptrdiff_t ii) {
         const auto i = static_cast<std::size_t>(ii);
-        kick_grain<Rotation>(i, h, c, g, ext);
         DriftExtent e;
-        e.disp2 = drift_grain(i, dt, x, c.v, x_ref);
+        if (frozen && frozen[i]) {
+          hold_grain<Rotation>(i, h, c, ext, nullptr, Vec3::Zero());
+          e.disp2 = drift_grain(i, 0.0, x, c.v, x_ref);
+        } else {
+          kick_grain<Rotation>(i, h, c, g, ext);
+          e.disp2 = drift_grain(i, dt, x, c.v, x_ref);
+        }
         if (lead_axis >= 0) e.lead = x[3 * i + static_cast<std::size_t>(lead_axis)];
         return e;
       },

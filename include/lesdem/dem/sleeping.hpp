@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: MIT
+// Sleeping grains: inside a dune, and in the carpet a dune leaves on the floor, most grains
+// sit in a static packing, yet a DEM step costs the same for them as for a grain in
+// saltation. With Sleeping::enabled a grain that has stayed quiet (slow, its fluid load
+// steady, every grain touching it quiet too) for quiet_time falls asleep: it is held where
+// it is (v = w = 0, no kick, no drift), and a pair of two sleepers is not evaluated (its
+// contact history is held, as its geometry is). A pair with one awake grain is evaluated as
+// before, so awake grains rest on sleepers as on a packing; the fluid still feels a sleeper
+// as a grain at rest (its drag impulse is applied). A sleeper wakes when a grain within its
+// neighbour cut-off moves faster than wake_speed or its fluid load changes by more than
+// force_change of its weight. State changes happen every check_interval steps, so the
+// list of evaluated pairs changes at most that often. Off by default; results with it off
+// are bit-identical to a build without it.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lesdem/core/error.hpp"
+#include "lesdem/core/vec3.hpp"
+#include "lesdem/dem/detail/pair_geometry.hpp"
+#include "lesdem/dem/neighbor_list.hpp"
+
+namespace lesdem::dem {
+
+/// When grains may sleep (see the file comment); a value type in SystemConfig.
+struct Sleeping {
+  bool enabled = false;            ///< off: every grain is simulated every step
+  double sleep_speed = 2e-4;       ///< m/s: |v| and |w| r below it count as quiet (> 0)
+  double wake_speed = 1e-3;        ///< m/s: a neighbour faster than this wakes a sleeper (>= sleep_speed)
+  double force_change = 0.1;       ///< change of the fluid load, in units of the grain's weight m |g|, that breaks quiet / wakes (> 0)
+  double quiet_time = 0.01;        ///< s a grain and those touching it stay quiet before it sleeps (> 0)
+  long long check_interval = 100;  ///< steps between sleep and wake decisions (>= 1)
+
+  /// This configuration, or lesdem::Error naming the first parameter out of range.
+  Sleeping validated() const {
+    if (!enabled) return *this;
+    require_positive("dem.sleep.sleep_speed", sleep_speed);
+    require_positive("dem.sleep.wake_speed", wake_speed);
+    if (wake_speed < sleep_speed)
+      throw Error("dem.sleep.wake_speed", lesdem::detail::to_text(wake_speed), ">= dem.sleep.sleep_speed (" + lesdem::detail::to_text(sleep_speed) + ")");
+    require_positive("dem.sleep.force_change", force_change);
+    require_positive("dem.sleep.quiet_time", quiet_time);
+    require_at_least("dem.sleep.check_interval", check_interval, 1);
+    return *this;
+  }
+};
+
+/// The pairs a force pass evaluates, as rows of a half list: row r is grain rows[r] (row r
+/// is grain r when rows is null), its entries [off[r], off[r + 1]) name neighbour nb[e],
+/// periodic image img[e] and list entry entry[e] (its history; e itself when entry is null).
+struct PairRows {
+  const std::uint32_t* rows = nullptr;   ///< grain of each row (null: identity)
+  const std::uint32_t* off = nullptr;    ///< row starts, count + 1 values
+  const std::uint32_t* nb = nullptr;     ///< neighbour of each entry
+  const std::uint8_t* img = nullptr;     ///< image code of each entry (NeighborList::shifts())
+  const std::uint32_t* entry = nullptr;  ///< list entry of each entry (null: identity)
+  std::size_t count = 0;                 ///< rows
+  std::size_t grain(std::size_t r) const { return rows ? rows[r] : r; }  ///< grain of row r
+  /// Every pair of a neighbour list.
+  static PairRows all(const NeighborList& list) { return {nullptr, list.offsets(), list.neighbors(), list.images(), nullptr, list.size()}; }
+};
+
+/// Inputs of a sleep check: the grains' columns (omega null without rotation).
+struct SleepCheckInputs {
+  const double* x = nullptr;       ///< positions, 3 n
+  double* v = nullptr;             ///< velocities, 3 n (zeroed for new sleepers)
+  double* omega = nullptr;         ///< angular velocities, 3 n, or null
+  const double* radius = nullptr;  ///< n
+  const double* mass = nullptr;    ///< n
+  std::size_t n = 0;               ///< grains
+  double gravity = 0.0;            ///< |g|, m/s^2: the weight scale of force_change
+  double dt = 0.0;                 ///< the step, s
+};
+
+/// Which grains sleep, their quiet counters and fluid loads, and the pairs still evaluated.
+class SleepState {
+ public:
+  /// Sets the configuration (validated by the caller); all grains awake when it turns off.
+  void configure(const Sleeping& s, std::size_t n) {
+    cfg_ = s;
+    if (!s.enabled) asleep_.assign(asleep_.size(), 0);
+    resize(n);
+    active_valid_ = false;
+  }
+  bool enabled() const { return cfg_.enabled; }             ///< sleeping is on
+  const Sleeping& config() const { return cfg_; }           ///< the configuration
+  /// Grows or shrinks the per-grain state to n grains (new grains awake).
+  void resize(std::size_t n) {
+    asleep_.resize(n, 0), quiet_.resize(n, 0);
+    load_.resize(3 * n, 0.0), prev_.resize(3 * n, 0.0), ref_.resize(3 * n, 0.0);
+  }
+  /// 1 per sleeping grain, or null when sleeping is off (the passes then hold no grain).
+  const std::uint8_t* asleep() const { return cfg_.enabled ? asleep_.data() : nullptr; }
+  /// The fluid load of each grain (explicit force + drag on the grain at rest), 3 n, written
+  /// by the second half kick; null when sleeping is off.
+  double* load() { return cfg_.enabled ? load_.data() : nullptr; }
+  /// Sleeping grains.
+  std::size_t sleeping() const { return static_cast<std::size_t>(std::count(asleep_.begin(), asleep_.end(), std::uint8_t{1})); }
+  /// True when the check is due after step number `steps`.
+  bool due(long long steps) const { return cfg_.enabled && steps % cfg_.check_interval == 0; }
+  void invalidate_pairs() { active_valid_ = false; }  ///< the neighbour list changed
+
+  /// The pairs with at least one awake grain (rebuilt when sleep states or the list changed).
+  PairRows pairs(const NeighborList& list) {
+    if (!active_valid_) build_pairs(list);
+    return {rows_.data(), off_.data(), nb_.data(), img_.data(), entry_.data(), rows_.size()};
+  }
+
+  /// One check (see the file comment): quiet counters, wakes, new sleepers. Returns true when
+  /// some grain changed state.
+  bool check(const SleepCheckInputs& in, const NeighborList& list) {
+    const std::size_t n = in.n;
+    const double vs2 = cfg_.sleep_speed * cfg_.sleep_speed, vw2 = cfg_.wake_speed * cfg_.wake_speed;
+    const auto need = static_cast<std::int32_t>(std::max(1.0, std::ceil(cfg_.quiet_time / (static_cast<double>(cfg_.check_interval) * in.dt))));
+    wake_.assign(n, 0), block_.assign(n, 0);
+    auto speed2 = [&](std::size_t i) {
+      double s = in.v[3 * i] * in.v[3 * i] + in.v[3 * i + 1] * in.v[3 * i + 1] + in.v[3 * i + 2] * in.v[3 * i + 2];
+      if (in.omega) {
+        const double* w = in.omega + 3 * i;
+        s = std::max(s, (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * in.radius[i] * in.radius[i]);
+      }
+      return s;
+    };
+    auto load_changed = [&](std::size_t i, const std::vector<double>& from) {
+      double c2 = 0.0;
+      for (int d = 0; d < 3; ++d) c2 += (load_[3 * i + d] - from[3 * i + d]) * (load_[3 * i + d] - from[3 * i + d]);
+      const double lim = cfg_.force_change * in.mass[i] * in.gravity;
+      return c2 > lim * lim;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (asleep_[i]) {
+        wake_[i] = load_changed(i, ref_);
+      } else {
+        const bool quiet = speed2(i) < vs2 && !load_changed(i, prev_);
+        quiet_[i] = quiet ? std::min(quiet_[i] + 1, need) : 0;
+        for (int d = 0; d < 3; ++d) prev_[3 * i + d] = load_[3 * i + d];
+      }
+    }
+    // Pairs: a fast neighbour within the cut-off wakes a sleeper; a touching grain that is
+    // awake and not yet quiet long enough keeps its partner awake.
+    const std::uint32_t* off = list.offsets();
+    const std::uint32_t* nb = list.neighbors();
+    const std::uint8_t* img = list.images();
+    const auto& sh = list.shifts();
+    for (std::size_t i = 0; i < std::min(n, list.size()); ++i) {
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+        const std::size_t j = nb[k];
+        const bool si = asleep_[i] != 0, sj = asleep_[j] != 0;
+        if (si && !sj && speed2(j) > vw2) wake_[i] = 1;
+        if (sj && !si && speed2(i) > vw2) wake_[j] = 1;
+        if (si == sj && si) continue;
+        const double r2 = detail::separation(in.x, i, j, sh[img[k]]).r2;
+        if (!detail::touching(r2, in.radius[i] + in.radius[j])) continue;
+        if (!sj && quiet_[j] < need) block_[i] = 1;
+        if (!si && quiet_[i] < need) block_[j] = 1;
+      }
+    }
+    bool changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (asleep_[i]) {
+        if (wake_[i]) asleep_[i] = 0, quiet_[i] = 0, changed = true;
+      } else if (quiet_[i] >= need && !block_[i]) {
+        asleep_[i] = 1, changed = true;
+        for (int d = 0; d < 3; ++d) {
+          in.v[3 * i + d] = 0.0, ref_[3 * i + d] = load_[3 * i + d];
+          if (in.omega) in.omega[3 * i + d] = 0.0;
+        }
+      }
+    }
+    if (changed) active_valid_ = false;
+    return changed;
+  }
+
+  /// Follows a removal or re-sort: grain k is the grain that was at new_to_old[k].
+  void permute(std::span<const std::size_t> new_to_old) {
+    if (!cfg_.enabled) return resize(new_to_old.size());
+    auto by = [&](auto& col, std::size_t w) {
+      auto old = col;
+      col.resize(new_to_old.size() * w);
+      for (std::size_t k = 0; k < new_to_old.size(); ++k)
+        for (std::size_t d = 0; d < w; ++d) col[w * k + d] = old[w * new_to_old[k] + d];
+    };
+    by(asleep_, 1), by(quiet_, 1), by(load_, 3), by(prev_, 3), by(ref_, 3);
+    active_valid_ = false;
+  }
+
+  /// Saves the state (nothing when sleeping is off).
+  template <class Writer>
+  void save(Writer& w, const std::string& prefix) const {
+    if (!cfg_.enabled) return;
+    w.put(prefix + "sleep.asleep", asleep_);
+    w.put(prefix + "sleep.quiet", quiet_);
+    w.put(prefix + "sleep.prev", prev_);
+    w.put(prefix + "sleep.ref", ref_);
+  }
+  /// Restores a state written by save(); a checkpoint without one (written with sleeping
+  /// off) leaves every grain awake with nothing quiet yet.
+  template <class Reader>
+  void load(const Reader& r, const std::string& prefix, std::size_t n) {
+    asleep_.assign(n, 0), quiet_.assign(n, 0);
+    load_.assign(3 * n, 0.0), prev_.assign(3 * n, 0.0), ref_.assign(3 * n, 0.0);
+    active_valid_ = false;
+    if (!cfg_.enabled || !r.contains(prefix + "sleep.asleep")) return;
+    asleep_ = r.template get_vector<std::uint8_t>(prefix + "sleep.asleep");
+    quiet_ = r.template get_vector<std::int32_t>(prefix + "sleep.quiet");
+    prev_ = r.template get_vector<double>(prefix + "sleep.prev");
+    ref_ = r.template get_vector<double>(prefix + "sleep.ref");
+    if (asleep_.size() != n || quiet_.size() != n || prev_.size() != 3 * n || ref_.size() != 3 * n)
+      throw Error("checkpoint record " + prefix + "sleep.*", "wrong length", std::to_string(n) + " grains");
+  }
+
+ private:
+  void build_pairs(const NeighborList& list) {
+    rows_.clear(), off_.assign(1, 0), nb_.clear(), img_.clear(), entry_.clear();
+    const std::uint32_t* off = list.offsets();
+    const std::uint32_t* nb = list.neighbors();
+    const std::uint8_t* img = list.images();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::size_t before = nb_.size();
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+        if (asleep_[i] && asleep_[nb[k]]) continue;
+        nb_.push_back(nb[k]), img_.push_back(img[k]), entry_.push_back(k);
+      }
+      if (nb_.size() == before) continue;
+      rows_.push_back(static_cast<std::uint32_t>(i));
+      off_.push_back(static_cast<std::uint32_t>(nb_.size()));
+    }
+    active_valid_ = true;
+  }
+
+  Sleeping cfg_{};
+  std::vector<std::uint8_t> asleep_, wake_, block_;
+  std::vector<std::int32_t> quiet_;
+  std::vector<double> load_, prev_, ref_;
+  std::vector<std::uint32_t> rows_, off_, nb_, entry_;
+  std::vector<std::uint8_t> img_;
+  bool active_valid_ = false;
+};
+
+}  // namespace lesdem::dem
