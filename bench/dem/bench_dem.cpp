@@ -123,7 +123,27 @@ static void dem_step(benchmark::State& st) {
 static void BM_dem_step(benchmark::State& st) { dem_step<Grains>(st); }
 static void BM_dem_step_rolling(benchmark::State& st) { dem_step<RollingGrains>(st); }
 BENCHMARK(BM_dem_step)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The rolling bed with sleeping grains on (dem/sleeping.hpp, default thresholds), stepped
+// until it is asleep: what a sleeper still costs (its kick, the checks every 100 steps).
+// A settled bed is the best case; the barchan runs' cost with sleeping is measured by
+// scripts/barchan-sleep.
+static void BM_dem_step_rolling_asleep(benchmark::State& st) {
+  static std::unique_ptr<RollingGrains> s;
+  if (!s) {
+    s = std::make_unique<RollingGrains>(bed<RollingGrains>(static_cast<std::size_t>(st.range(0))));
+    dem::Sleeping on;
+    on.enabled = true;
+    s->set_sleeping(on);
+    for (int k = 0; k < 4000; ++k) s->step(kDt);
+  }
+  for (auto _ : st) s->step(kDt);
+  counters(st, static_cast<double>(s->size()), "particle_steps/s");
+  st.counters["asleep_fraction"] = static_cast<double>(s->sleeping_count()) / static_cast<double>(s->size());
+  st.counters["threads"] = lesdem::max_threads();
+}
 BENCHMARK(BM_dem_step_rolling)->Arg(1000)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_dem_step_rolling_asleep)->Arg(40000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 template <class G>
 static void dem_contacts(benchmark::State& st) {

@@ -180,13 +180,18 @@ int run(const ld::io::CommandLine& cl, const Params& p) {
   auto vtk = ld::every(p.vtk_dt, [&](Scene& s) { vtk_out.grains_and_bed(grains, study, t_rel(s), rec.vtk_count); }, rec.next_vtk);
   auto vtk_fluid = ld::every(p.vtk_fluid_dt, [&](Scene& s) { vtk_out.flow(s, t_rel(s), rec.vtk_fluid_count); }, rec.next_vtk_fluid);
   ld::ProgressReporter progress(std::cerr, t_rel(sim), p.t_end, p.preset + " coupled", popt);
+  auto sleep_note = [&] {  // who sleeps, and what the last check saw (for choosing thresholds)
+    const auto& c = grains.sleep_check_stats();
+    return "  asleep " + std::to_string(c.asleep) + " (awake: slow " + std::to_string(c.slow) + " steady " + std::to_string(c.steady) +
+           " quiet " + std::to_string(c.quiet) + " ready " + std::to_string(c.ready) + " blocked " + std::to_string(c.blocked) + ")";
+  };
   auto progress_line = [&](Scene& s) {
     const double steps_s = (rec.steps_coupled - steps_at_start) / std::max(1e-9, ld::wall_seconds() - session_wall0);
     std::string cg;
     if constexpr (Scene::fluid_type::volume_averaged) cg = "  cg " + std::to_string(s.fluid().pressure_iterations());
     progress.update(t_rel(s), s.steps(), "t/t_c = " + bx::detail::num(t_rel(s) / tc_est, "%.3f") + "  " + bx::detail::num(steps_s) + " steps/s  grains " +
                                              std::to_string(grains.size()) + "  rebuilds " + std::to_string(grains.rebuild_count()) +
-                                             (p.sleep.enabled ? "  asleep " + std::to_string(grains.sleeping_count()) : std::string()) + cg);
+                                             (p.sleep.enabled ? sleep_note() : std::string()) + cg);
   };
   auto save_state = [&] {  // the whole scene, the measurements and the run's record
     rec.next_frame = frames.next, rec.next_vtk = vtk.next, rec.next_vtk_fluid = vtk_fluid.next;

@@ -2,7 +2,7 @@
 // Sleeping grains: inside a dune, and in the carpet a dune leaves on the floor, most grains
 // sit in a static packing, yet a DEM step costs the same for them as for a grain in
 // saltation. With Sleeping::enabled a grain that has stayed quiet (slow, its fluid load
-// steady, every grain touching it quiet too) for quiet_time falls asleep: it is held where
+// steady, and every grain touching it quiet now) for quiet_time falls asleep: it is held where
 // it is (v = w = 0, no kick, no drift), and a pair of two sleepers is not evaluated (its
 // contact history is held, as its geometry is). A pair with one awake grain is evaluated as
 // before, so awake grains rest on sleepers as on a packing; the fluid still feels a sleeper
@@ -30,8 +30,10 @@ namespace lesdem::dem {
 /// When grains may sleep (see the file comment); a value type in SystemConfig.
 struct Sleeping {
   bool enabled = false;            ///< off: every grain is simulated every step
-  double sleep_speed = 2e-4;       ///< m/s: |v| and |w| r below it count as quiet (> 0)
-  double wake_speed = 1e-3;        ///< m/s: a neighbour faster than this wakes a sleeper (>= sleep_speed)
+  /// m/s: |v| and |w| r below it count as quiet (> 0). 1 mm/s is the speed of LIGGGHTS'
+  /// "settled" criterion for a bed of 0.5 mm glass beads (KE < 5e-14 J per grain).
+  double sleep_speed = 1e-3;
+  double wake_speed = 2e-3;        ///< m/s: a neighbour faster than this wakes a sleeper (>= sleep_speed)
   double force_change = 0.1;       ///< change of the fluid load, in units of the grain's weight m |g|, that breaks quiet / wakes (> 0)
   double quiet_time = 0.01;        ///< s a grain and those touching it stay quiet before it sleeps (> 0)
   long long check_interval = 100;  ///< steps between sleep and wake decisions (>= 1)
@@ -77,9 +79,25 @@ struct SleepCheckInputs {
   double dt = 0.0;                 ///< the step, s
 };
 
+/// What the last check saw, for choosing thresholds: awake grains that were slow, whose load
+/// was steady, both (quiet), quiet for quiet_time, and of those the ones a touching grain that
+/// is not quiet kept awake; sleepers woken by a fast neighbour or by their load; grains asleep
+/// after it.
+struct SleepCheckStats {
+  std::size_t slow = 0;                ///< awake grains slower than sleep_speed
+  std::size_t steady = 0;              ///< awake grains whose fluid load was steady
+  std::size_t quiet = 0;               ///< awake grains both slow and steady
+  std::size_t ready = 0;               ///< awake grains quiet for quiet_time
+  std::size_t blocked = 0;             ///< of those, kept awake by a touching grain not quiet
+  std::size_t woken_by_neighbour = 0;  ///< sleepers woken by a fast neighbour
+  std::size_t woken_by_load = 0;       ///< sleepers woken by a change of their fluid load
+  std::size_t asleep = 0;              ///< grains asleep after the check
+};
+
 /// Which grains sleep, their quiet counters and fluid loads, and the pairs still evaluated.
 class SleepState {
  public:
+  const SleepCheckStats& last_check() const { return stats_; }  ///< counts of the last check
   /// Sets the configuration (validated by the caller); all grains awake when it turns off.
   void configure(const Sleeping& s, std::size_t n) {
     cfg_ = s;
@@ -132,17 +150,20 @@ class SleepState {
       const double lim = cfg_.force_change * in.mass[i] * in.gravity;
       return c2 > lim * lim;
     };
+    SleepCheckStats st;
     for (std::size_t i = 0; i < n; ++i) {
       if (asleep_[i]) {
         wake_[i] = load_changed(i, ref_);
+        st.woken_by_load += wake_[i];
       } else {
-        const bool quiet = speed2(i) < vs2 && !load_changed(i, prev_);
+        const bool slow = speed2(i) < vs2, steady = !load_changed(i, prev_), quiet = slow && steady;
+        st.slow += slow, st.steady += steady, st.quiet += quiet;
         quiet_[i] = quiet ? std::min(quiet_[i] + 1, need) : 0;
         for (int d = 0; d < 3; ++d) prev_[3 * i + d] = load_[3 * i + d];
       }
     }
     // Pairs: a fast neighbour within the cut-off wakes a sleeper; a touching grain that is
-    // awake and not yet quiet long enough keeps its partner awake.
+    // awake and not quiet now keeps its partner awake.
     const std::uint32_t* off = list.offsets();
     const std::uint32_t* nb = list.neighbors();
     const std::uint8_t* img = list.images();
@@ -151,20 +172,25 @@ class SleepState {
       for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
         const std::size_t j = nb[k];
         const bool si = asleep_[i] != 0, sj = asleep_[j] != 0;
-        if (si && !sj && speed2(j) > vw2) wake_[i] = 1;
-        if (sj && !si && speed2(i) > vw2) wake_[j] = 1;
+        if (si && !sj && speed2(j) > vw2) st.woken_by_neighbour += !wake_[i], wake_[i] = 1;
+        if (sj && !si && speed2(i) > vw2) st.woken_by_neighbour += !wake_[j], wake_[j] = 1;
         if (si == sj && si) continue;
         const double r2 = detail::separation(in.x, i, j, sh[img[k]]).r2;
         if (!detail::touching(r2, in.radius[i] + in.radius[j])) continue;
-        if (!sj && quiet_[j] < need) block_[i] = 1;
-        if (!si && quiet_[i] < need) block_[j] = 1;
+        if (!sj && quiet_[j] == 0) block_[i] = 1;
+        if (!si && quiet_[i] == 0) block_[j] = 1;
       }
     }
     bool changed = false;
     for (std::size_t i = 0; i < n; ++i) {
       if (asleep_[i]) {
         if (wake_[i]) asleep_[i] = 0, quiet_[i] = 0, changed = true;
-      } else if (quiet_[i] >= need && !block_[i]) {
+      } else if (quiet_[i] >= need) {
+        ++st.ready;
+        if (block_[i]) {
+          ++st.blocked;
+          continue;
+        }
         asleep_[i] = 1, changed = true;
         for (int d = 0; d < 3; ++d) {
           in.v[3 * i + d] = 0.0, ref_[3 * i + d] = load_[3 * i + d];
@@ -172,6 +198,8 @@ class SleepState {
         }
       }
     }
+    for (std::size_t i = 0; i < n; ++i) st.asleep += asleep_[i];
+    stats_ = st;
     if (changed) active_valid_ = false;
     return changed;
   }
@@ -234,6 +262,7 @@ class SleepState {
   }
 
   Sleeping cfg_{};
+  SleepCheckStats stats_{};
   std::vector<std::uint8_t> asleep_, wake_, block_;
   std::vector<std::int32_t> quiet_;
   std::vector<double> load_, prev_, ref_;

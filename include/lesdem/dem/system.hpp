@@ -121,6 +121,8 @@ class System {
   }
   /// Grains asleep now (0 when sleeping is off).
   std::size_t sleeping_count() const { return sleep_.enabled() ? sleep_.sleeping() : 0; }
+  /// What the last sleep check counted (sleeping.hpp), for choosing thresholds.
+  const SleepCheckStats& sleep_check_stats() const { return sleep_.last_check(); }
   /// 1 per sleeping grain (storage order), or null when sleeping is off.
   const std::uint8_t* asleep() const { return sleep_.asleep(); }
   /// Sets gravity, m/s^2 (e.g. buoyant weight); throws lesdem::Error for a NaN or infinite component.
