@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Sleeping grains (dem/sleeping.hpp): on with nobody quiet it is the plain step bit for bit;
 // a poured bed falls asleep where it would come to rest, sleepers do not move (also across
-// re-sorts), an impact and a change of fluid load wake them, a restart continues bit for
-// bit, bad thresholds are named.
+// re-sorts), an impact, a change of load and a grain pressing on them wake them, a restart
+// continues bit for bit, bad thresholds are named.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -73,6 +73,16 @@ struct ShearLoad {
   }
 };
 static_assert(dem::ExternalForcing<ShearLoad>);
+
+// A horizontal force on one grain (by global id).
+struct PushOne {
+  static constexpr bool has_force = true, has_drag = false, has_added_mass = false;
+  const Hertz* s = nullptr;
+  std::uint64_t id = 0;
+  double fx = 0.0;
+  Vec3 force(std::size_t i) const { return s->particles().get<GlobalId>(i) == id ? Vec3(fx, 0.0, 0.0) : Vec3::Zero(); }
+};
+static_assert(dem::ExternalForcing<PushOne>);
 }  // namespace
 
 TEST_CASE("Sleeping on with no grain ever quiet is the plain step bit for bit", "[dem][sleep]") {
@@ -165,6 +175,39 @@ TEST_CASE("A change of fluid load wakes sleepers and sets them moving", "[dem][s
   INFO("asleep before " << asleep0 << ", after the load " << s.sleeping_count() << "; mean u_x above " << ux / upper << " m/s");
   CHECK(s.sleeping_count() < asleep0 - static_cast<std::size_t>(upper) / 2);
   CHECK(ux / upper > 0.01);
+}
+
+TEST_CASE("A grain pressing on sleepers wakes them, however slowly it moves", "[dem][sleep]") {
+  Hertz s = poured_bed(sleeping_on(), 60000);
+  REQUIRE(s.sleeping_count() > s.size() / 2);
+  dem::Sleeping by_force_only = sleeping_on();
+  by_force_only.wake_speed = 1.0;  // no neighbour is that fast: only net forces wake
+  s.set_sleeping(by_force_only);
+  // The highest sleeper is pushed sideways by half its weight: its neighbours feel it
+  // through their contacts, not through any speed.
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.asleep()[i] && s.particles().get<Position>(i).y() > s.particles().get<Position>(top).y()) top = i;
+  REQUIRE(s.asleep()[top]);
+  const std::uint64_t id = s.particles().get<GlobalId>(top);
+  std::vector<std::uint64_t> touching;  // the grains it touches
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const Vec3 d = s.particles().get<Position>(j) - s.particles().get<Position>(top);
+    const double reach = s.particles().get<dem::field::Radius>(j) + s.particles().get<dem::field::Radius>(top);
+    if (j != top && d.norm() < reach) touching.push_back(s.particles().get<GlobalId>(j));
+  }
+  REQUIRE(!touching.empty());
+  const double m = kDensity * 4.0 / 3.0 * 3.14159 * std::pow(s.particles().get<dem::field::Radius>(top), 3);
+  PushOne push{&s, id, 0.5 * m * 9.81};
+  std::size_t woken = 0;
+  for (int k = 0; k < 1000; ++k) {
+    s.step(kDt, push);
+    if (k % 100 == 99)
+      for (const auto nid : touching)
+        if (const std::size_t j = s.particles().find(nid); j < s.size() && !s.asleep()[j]) ++woken;
+  }
+  INFO("touching grains " << touching.size() << ", awake at the checks (summed) " << woken);
+  CHECK(woken > 0);
 }
 
 TEST_CASE("A restart with sleeping grains continues bit for bit", "[dem][sleep][checkpoint]") {

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "lesdem/fluid.hpp"
@@ -138,7 +140,8 @@ TEMPLATE_TEST_CASE("volume-averaged restart carries eps and its rate: bit-identi
   a.step(dt);
   a.set_void_fraction(eps_at(dt), dt);
   a.step(dt);
-  const auto path = std::filesystem::temp_directory_path() / "lesdem_va_restart.bin";
+  // One file per instantiation: ctest runs the Explicit and Implicit cases side by side.
+  const auto path = std::filesystem::temp_directory_path() / ("lesdem_va_restart_" + std::to_string(typeid(TestType).hash_code()) + ".bin");
   io::save_checkpoint(path, a);
   Averaged b = make();
   io::load_checkpoint(path, b);

@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: MIT
 // Sleeping grains: inside a dune, and in the carpet a dune leaves on the floor, most grains
 // sit in a static packing, yet a DEM step costs the same for them as for a grain in
-// saltation. With Sleeping::enabled a grain that has stayed quiet (slow, its fluid load
+// saltation. With Sleeping::enabled a grain that has stayed quiet (slow, its net force
 // steady, and every grain touching it quiet now) for quiet_time falls asleep: it is held where
 // it is (v = w = 0, no kick, no drift), and a pair of two sleepers is not evaluated (its
 // contact history is held, as its geometry is). A pair with one awake grain is evaluated as
 // before, so awake grains rest on sleepers as on a packing; the fluid still feels a sleeper
 // as a grain at rest (its drag impulse is applied). A sleeper wakes when a grain within its
-// neighbour cut-off moves faster than wake_speed or its fluid load changes by more than
-// force_change of its weight. State changes happen every check_interval steps, so the
-// list of evaluated pairs changes at most that often. Off by default; results with it off
-// are bit-identical to a build without it.
+// neighbour cut-off moves faster than wake_speed or its net force (every contact, the fluid's
+// forces at rest, gravity) moves by more than force_change of its weight from the one it fell
+// asleep with: a neighbour pushing on it, a support taken away, a change of flow. Decisions
+// are taken every check_interval steps, on a step that evaluates every pair (the sleepers'
+// net forces), so the list of evaluated pairs changes at most that often. Off by default;
+// results with it off are bit-identical to a build without it.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -34,7 +36,7 @@ struct Sleeping {
   /// "settled" criterion for a bed of 0.5 mm glass beads (KE < 5e-14 J per grain).
   double sleep_speed = 1e-3;
   double wake_speed = 2e-3;        ///< m/s: a neighbour faster than this wakes a sleeper (>= sleep_speed)
-  double force_change = 0.1;       ///< change of the fluid load, in units of the grain's weight m |g|, that breaks quiet / wakes (> 0)
+  double force_change = 0.1;       ///< change of the net force, in units of the grain's weight m |g|, that breaks quiet / wakes (> 0)
   double quiet_time = 0.01;        ///< s a grain and those touching it stay quiet before it sleeps (> 0)
   long long check_interval = 100;  ///< steps between sleep and wake decisions (>= 1)
 
@@ -79,22 +81,22 @@ struct SleepCheckInputs {
   double dt = 0.0;                 ///< the step, s
 };
 
-/// What the last check saw, for choosing thresholds: awake grains that were slow, whose load
+/// What the last check saw, for choosing thresholds: awake grains that were slow, whose net force
 /// was steady, both (quiet), quiet for quiet_time, and of those the ones a touching grain that
-/// is not quiet kept awake; sleepers woken by a fast neighbour or by their load; grains asleep
+/// is not quiet kept awake; sleepers woken by a fast neighbour or by their net force; grains asleep
 /// after it.
 struct SleepCheckStats {
   std::size_t slow = 0;                ///< awake grains slower than sleep_speed
-  std::size_t steady = 0;              ///< awake grains whose fluid load was steady
+  std::size_t steady = 0;              ///< awake grains whose net force was steady
   std::size_t quiet = 0;               ///< awake grains both slow and steady
   std::size_t ready = 0;               ///< awake grains quiet for quiet_time
   std::size_t blocked = 0;             ///< of those, kept awake by a touching grain not quiet
   std::size_t woken_by_neighbour = 0;  ///< sleepers woken by a fast neighbour
-  std::size_t woken_by_load = 0;       ///< sleepers woken by a change of their fluid load
+  std::size_t woken_by_load = 0;       ///< sleepers woken by a change of their net force
   std::size_t asleep = 0;              ///< grains asleep after the check
 };
 
-/// Which grains sleep, their quiet counters and fluid loads, and the pairs still evaluated.
+/// Which grains sleep, their quiet counters and net forces, and the pairs still evaluated.
 class SleepState {
  public:
   const SleepCheckStats& last_check() const { return stats_; }  ///< counts of the last check
@@ -114,12 +116,12 @@ class SleepState {
   }
   /// 1 per sleeping grain, or null when sleeping is off (the passes then hold no grain).
   const std::uint8_t* asleep() const { return cfg_.enabled ? asleep_.data() : nullptr; }
-  /// The fluid load of each grain (explicit force + drag on the grain at rest), 3 n, written
-  /// by the second half kick; null when sleeping is off.
+  /// The net force of each grain at rest (contacts, explicit force, drag at rest, gravity),
+  /// 3 n, written by the second half kick of a check's step; null when sleeping is off.
   double* load() { return cfg_.enabled ? load_.data() : nullptr; }
   /// Sleeping grains.
   std::size_t sleeping() const { return static_cast<std::size_t>(std::count(asleep_.begin(), asleep_.end(), std::uint8_t{1})); }
-  /// True when the check is due after step number `steps`.
+  /// True when a check is due after step number `steps` (counted from 1).
   bool due(long long steps) const { return cfg_.enabled && steps % cfg_.check_interval == 0; }
   void invalidate_pairs() { active_valid_ = false; }  ///< the neighbour list changed
 

@@ -223,14 +223,15 @@ class System {
       forces_valid_ = true;
     }
     const std::uint8_t* frozen = sleep_.asleep();  // null unless sleeping is on
+    const bool check = sleep_.due(steps_ + 1);     // a sleep check after this step
     const DriftExtent moved = kick_and_drift<has_rotation>(0.5 * dt, dt, kick_columns(), p_.template data<field::Position>(), x_ref_.data(),
                                                           cfg_.gravity, ext, cfg_.outflow.enabled ? cfg_.outflow.axis : -1, loops(), frozen);
     if (!list_valid_ || 4.0 * moved.disp2 > skin_ * skin_) rebuild(nullptr);
-    compute_forces();
-    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), cfg_.gravity, ext, loops(), frozen, sleep_.load());
+    compute_forces(check);  // a check's step evaluates every pair: the sleepers' net forces
+    force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), cfg_.gravity, ext, loops(), frozen, check ? sleep_.load() : nullptr);
     time_ += dt;
     ++steps_;
-    if (sleep_.due(steps_)) check_sleep();
+    if (check) check_sleep();
     end_of_step(cfg_.outflow.enabled && moved.lead > cfg_.outflow.position);
   }
 
@@ -304,25 +305,9 @@ class System {
     reordered_ = false;
   }
 
-  /// Evaluates all contact forces and torques at the current state (no external forces).
-  /// Used by step(); public for benchmarks and diagnostics.
-  void compute_forces() {
-    if (!list_valid_) rebuild(nullptr);
-    double* F = p_.template data<field::Force>();
-    double* T = nullptr;
-    if constexpr (has_rotation) T = p_.template data<field::Torque>();
-    [[maybe_unused]] history_type* hist = nullptr;
-    if constexpr (has_history) hist = hist_.data();
-    const GrainColumns g = columns();
-    if (sleep_.enabled())  // pairs of two sleepers are not evaluated
-      contacts_ = contacts_pass_.run(g, sleep_.pairs(list_), list_.shifts(), hist, law_, rolling_, dt_, threads(), F, T);
-    else
-      contacts_ = contacts_pass_.run(g, list_, hist, law_, rolling_, dt_, threads(), F, T);
-    [[maybe_unused]] history_type* wall_hist = nullptr;
-    if constexpr (has_history) wall_hist = wall_hist_.data();
-    for (std::size_t w = 0; w < cfg_.walls.size(); ++w)
-      add_wall_contacts<has_rotation>(cfg_.walls, w, wall_cand_[w], g, law_, rolling_, dt_, wall_hist, loops(), F, T);
-  }
+  /// Evaluates all contact forces and torques at the current state (no external forces),
+  /// sleepers' pairs included. Public for benchmarks and diagnostics.
+  void compute_forces() { compute_forces(true); }
 
   /// Rebuilds the neighbour list now (also done automatically when needed).
   void rebuild_neighbors() { rebuild(nullptr); }
@@ -413,6 +398,26 @@ class System {
     }
     c.n = p_.size();
     return c;
+  }
+
+  /// The contact and wall forces; all_pairs: also the pairs of two sleepers (a sleep
+  /// check's step: their net forces; such a pair's history is unchanged, both grains at rest).
+  void compute_forces(bool all_pairs) {
+    if (!list_valid_) rebuild(nullptr);
+    double* F = p_.template data<field::Force>();
+    double* T = nullptr;
+    if constexpr (has_rotation) T = p_.template data<field::Torque>();
+    [[maybe_unused]] history_type* hist = nullptr;
+    if constexpr (has_history) hist = hist_.data();
+    const GrainColumns g = columns();
+    if (sleep_.enabled() && !all_pairs)  // pairs of two sleepers are not evaluated
+      contacts_ = contacts_pass_.run(g, sleep_.pairs(list_), list_.shifts(), hist, law_, rolling_, dt_, threads(), F, T);
+    else
+      contacts_ = contacts_pass_.run(g, list_, hist, law_, rolling_, dt_, threads(), F, T);
+    [[maybe_unused]] history_type* wall_hist = nullptr;
+    if constexpr (has_history) wall_hist = wall_hist_.data();
+    for (std::size_t w = 0; w < cfg_.walls.size(); ++w)
+      add_wall_contacts<has_rotation>(cfg_.walls, w, wall_cand_[w], g, law_, rolling_, dt_, wall_hist, loops(), F, T);
   }
 
   /// Sleep and wake decisions (sleeping.hpp) at the current state.

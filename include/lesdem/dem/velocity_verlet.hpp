@@ -41,10 +41,10 @@ void add_external_forces(External& ext, double* F, std::size_t n, detail::GrainL
 }
 
 /// Half kick of grain i by h seconds: v += h a (drag implicit), w += h T / I. With `load`
-/// (sleeping grains on), load[3 i..] = fext + m_eff k u: the fluid's load on the grain at rest.
+/// (a sleep check's step), load[3 i..] = F + m_eff k u + m g: the net force the grain would
+/// feel at rest (F: contacts and the hook's explicit force).
 template <bool Rotation, class External>
-inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3& g, External& ext, double* load = nullptr,
-                       const Vec3& fext = Vec3::Zero()) {
+inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3& g, External& ext, double* load = nullptr) {
   const double* F = c.force;
   const double* m = c.mass;
   // Scalar components, no Vec3 temporaries: GCC spills those to the stack in pieces and
@@ -69,11 +69,11 @@ inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3
     }
     ext.add_drag_impulse(i, j);
     if (load)
-      for (int d = 0; d < 3; ++d) load[3 * i + d] = fext[d] + me * k * u[d];
+      for (int d = 0; d < 3; ++d) load[3 * i + d] = F[3 * i + d] + me * k * u[d] + m[i] * g[d];
   } else {
     for (int d = 0; d < 3; ++d) vi[d] += h * a[d];
     if (load)
-      for (int d = 0; d < 3; ++d) load[3 * i + d] = fext[d];
+      for (int d = 0; d < 3; ++d) load[3 * i + d] = F[3 * i + d] + m[i] * g[d];
   }
   if constexpr (Rotation) {
     const double s = h / c.inertia[i];
@@ -82,13 +82,13 @@ inline void kick_grain(std::size_t i, double h, const KickColumns& c, const Vec3
 }
 
 /// A sleeping grain's half kick: it stays at rest (v = w = 0) and the fluid still feels it as
-/// a grain at rest (drag impulse m_eff h k u); with `load`, its fluid load as in kick_grain.
+/// a grain at rest (drag impulse m_eff h k u); with `load`, its net force as in kick_grain.
 template <bool Rotation, class External>
-inline void hold_grain(std::size_t i, double h, const KickColumns& c, External& ext, double* load, const Vec3& fext) {
+inline void hold_grain(std::size_t i, double h, const KickColumns& c, const Vec3& g, External& ext, double* load) {
   for (int d = 0; d < 3; ++d) c.v[3 * i + d] = 0.0;
   if constexpr (Rotation)
     for (int d = 0; d < 3; ++d) c.omega[3 * i + d] = 0.0;
-  Vec3 f = fext;
+  Vec3 f(c.force[3 * i] + c.mass[i] * g[0], c.force[3 * i + 1] + c.mass[i] * g[1], c.force[3 * i + 2] + c.mass[i] * g[2]);
   if constexpr (External::has_drag) {
     double me = c.mass[i];
     if constexpr (External::has_added_mass) me = ext.effective_mass(i);
@@ -106,20 +106,19 @@ inline void hold_grain(std::size_t i, double h, const KickColumns& c, External& 
 /// The hook's explicit force added to F, then the half kick, grain by grain in one pass (the
 /// same arithmetic as add_external_forces followed by a kick: both touch grain i only).
 /// frozen (null: none) marks sleeping grains, which are held (hold_grain); load (null: not
-/// wanted) receives every grain's fluid load.
+/// wanted) receives every grain's net force at rest.
 template <bool Rotation, class External>
 void force_and_half_kick(double h, const KickColumns& c, const Vec3& g, External& ext, detail::GrainLoops loops,
                          const std::uint8_t* frozen = nullptr, double* load = nullptr) {
   double* F = c.force;
   loops.for_each("lesdem::dem::force_kick", 0, static_cast<std::ptrdiff_t>(c.n), [&](std::ptrdiff_t ii) {
     const auto i = static_cast<std::size_t>(ii);
-    Vec3 f = Vec3::Zero();
     if constexpr (External::has_force) {
-      f = ext.force(i);
+      const Vec3 f = ext.force(i);
       for (int d = 0; d < 3; ++d) F[3 * i + d] += f[d];
     }
-    if (frozen && frozen[i]) return hold_grain<Rotation>(i, h, c, ext, load, f);
-    kick_grain<Rotation>(i, h, c, g, ext, load, f);
+    if (frozen && frozen[i]) return hold_grain<Rotation>(i, h, c, g, ext, load);
+    kick_grain<Rotation>(i, h, c, g, ext, load);
   });
 }
 
@@ -154,7 +153,7 @@ DriftExtent kick_and_drift(double h, double dt, const KickColumns& c, double* x,
         const auto i = static_cast<std::size_t>(ii);
         DriftExtent e;
         if (frozen && frozen[i]) {
-          hold_grain<Rotation>(i, h, c, ext, nullptr, Vec3::Zero());
+          hold_grain<Rotation>(i, h, c, g, ext, nullptr);
           e.disp2 = drift_grain(i, 0.0, x, c.v, x_ref);
         } else {
           kick_grain<Rotation>(i, h, c, g, ext);
