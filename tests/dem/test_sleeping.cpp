@@ -114,17 +114,25 @@ TEST_CASE("A poured bed falls asleep where it comes to rest, and sleepers stay p
   CHECK(frac > 0.8);
   // The same packing to within a tenth of a grain (the pour is chaotic: not bit for bit).
   CHECK(std::abs(mean_height(s) - mean_height(awake)) < 0.05e-3);
+  // Sleep states change only at checks (every 100 steps): a grain asleep at every check
+  // was asleep throughout, and must not have moved.
   const auto before = positions_by_id(s, true);
+  std::map<std::uint64_t, int> asleep_checks;
+  int checks = 0;
   double vmax = 0.0;
-  for (int k = 0; k < 20000; ++k) {  // 20 re-sorts
+  for (int k = 1; k <= 20000; ++k) {  // 20 re-sorts
     s.step(kDt);
     vmax = std::max(vmax, s.max_speed());
+    if (k % 100 == 0) {
+      ++checks;
+      for (const auto& [id, x] : positions_by_id(s, true)) ++asleep_checks[id];
+    }
   }
   const auto after = positions_by_id(s, true);
   int same = 0, kept = 0;
   for (const auto& [id, x] : after)
-    if (auto it = before.find(id); it != before.end()) ++kept, same += (it->second == x);
-  INFO("asleep before and after: " << kept << ", of which unmoved " << same << "; max speed " << vmax << " m/s");
+    if (auto it = before.find(id); it != before.end() && asleep_checks[id] == checks) ++kept, same += (it->second == x);
+  INFO("asleep throughout: " << kept << ", of which unmoved " << same << "; max speed " << vmax << " m/s");
   CHECK(kept > static_cast<int>(0.7 * static_cast<double>(s.size())));
   CHECK(same == kept);  // a sleeper is held where it is, whatever the storage order did
   CHECK(vmax < 0.01);   // nothing is launched by grains resting on sleepers
