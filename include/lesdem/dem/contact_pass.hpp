@@ -22,8 +22,8 @@
 #include "lesdem/dem/detail/grain_loops.hpp"
 #include "lesdem/dem/detail/pair_geometry.hpp"
 #include "lesdem/dem/neighbor_list.hpp"
+#include "lesdem/dem/pair_rows.hpp"
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
-#include "lesdem/dem/sleeping.hpp"
 
 namespace lesdem::dem {
 

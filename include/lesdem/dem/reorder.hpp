@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -42,13 +43,20 @@ inline void morton_sort(std::vector<std::size_t>& order, const NeighborList& lis
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
 }
 
+/// A per-grain column of `width` values per grain put in the new storage order (grain k is
+/// the grain that was at new_to_old[k]).
+template <class T>
+void permute_per_grain(std::vector<T>& col, std::span<const std::size_t> new_to_old, std::size_t width) {
+  std::vector<T> out(new_to_old.size() * width);
+  for (std::size_t k = 0; k < new_to_old.size(); ++k)
+    for (std::size_t w = 0; w < width; ++w) out[k * width + w] = col[new_to_old[k] * width + w];
+  col.swap(out);
+}
+
 /// Per-grain wall histories (nw per grain) put in the new storage order.
 template <class History>
 void permute_wall_histories(std::vector<History>& wall_hist, const std::vector<std::size_t>& new_to_old, std::size_t nw) {
-  std::vector<History> wh(new_to_old.size() * nw);
-  for (std::size_t k = 0; k < new_to_old.size(); ++k)
-    for (std::size_t w = 0; w < nw; ++w) wh[k * nw + w] = wall_hist[new_to_old[k] * nw + w];
-  wall_hist.swap(wh);
+  permute_per_grain(wall_hist, new_to_old, nw);
 }
 
 }  // namespace lesdem::dem

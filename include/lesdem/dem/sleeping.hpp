@@ -26,6 +26,8 @@
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/detail/pair_geometry.hpp"
 #include "lesdem/dem/neighbor_list.hpp"
+#include "lesdem/dem/pair_rows.hpp"
+#include "lesdem/dem/reorder.hpp"
 
 namespace lesdem::dem {
 
@@ -52,21 +54,6 @@ struct Sleeping {
     require_at_least("dem.sleep.check_interval", check_interval, 1);
     return *this;
   }
-};
-
-/// The pairs a force pass evaluates, as rows of a half list: row r is grain rows[r] (row r
-/// is grain r when rows is null), its entries [off[r], off[r + 1]) name neighbour nb[e],
-/// periodic image img[e] and list entry entry[e] (its history; e itself when entry is null).
-struct PairRows {
-  const std::uint32_t* rows = nullptr;   ///< grain of each row (null: identity)
-  const std::uint32_t* off = nullptr;    ///< row starts, count + 1 values
-  const std::uint32_t* nb = nullptr;     ///< neighbour of each entry
-  const std::uint8_t* img = nullptr;     ///< image code of each entry (NeighborList::shifts())
-  const std::uint32_t* entry = nullptr;  ///< list entry of each entry (null: identity)
-  std::size_t count = 0;                 ///< rows
-  std::size_t grain(std::size_t r) const { return rows ? rows[r] : r; }  ///< grain of row r
-  /// Every pair of a neighbour list.
-  static PairRows all(const NeighborList& list) { return {nullptr, list.offsets(), list.neighbors(), list.images(), nullptr, list.size()}; }
 };
 
 /// Inputs of a sleep check: the grains' columns (omega null without rotation).
@@ -108,7 +95,6 @@ class SleepState {
     active_valid_ = false;
   }
   bool enabled() const { return cfg_.enabled; }             ///< sleeping is on
-  const Sleeping& config() const { return cfg_; }           ///< the configuration
   /// Grows or shrinks the per-grain state to n grains (new grains awake).
   void resize(std::size_t n) {
     asleep_.resize(n, 0), quiet_.resize(n, 0);
@@ -131,9 +117,8 @@ class SleepState {
     return {rows_.data(), off_.data(), nb_.data(), img_.data(), entry_.data(), rows_.size()};
   }
 
-  /// One check (see the file comment): quiet counters, wakes, new sleepers. Returns true when
-  /// some grain changed state.
-  bool check(const SleepCheckInputs& in, const NeighborList& list) {
+  /// One check (see the file comment): quiet counters, wakes, new sleepers.
+  void check(const SleepCheckInputs& in, const NeighborList& list) {
     const std::size_t n = in.n;
     const double vs2 = cfg_.sleep_speed * cfg_.sleep_speed, vw2 = cfg_.wake_speed * cfg_.wake_speed;
     const auto need = static_cast<std::int32_t>(std::max(1.0, std::ceil(cfg_.quiet_time / (static_cast<double>(cfg_.check_interval) * in.dt))));
@@ -200,22 +185,18 @@ class SleepState {
         }
       }
     }
-    for (std::size_t i = 0; i < n; ++i) st.asleep += asleep_[i];
+    st.asleep = sleeping();
     stats_ = st;
     if (changed) active_valid_ = false;
-    return changed;
   }
 
-  /// Follows a removal or re-sort: grain k is the grain that was at new_to_old[k].
+  /// Follows a removal or re-sort: grain k is the grain that was at new_to_old[k]. The
+  /// loads are not carried: a check's step writes them all before they are read.
   void permute(std::span<const std::size_t> new_to_old) {
     if (!cfg_.enabled) return resize(new_to_old.size());
-    auto by = [&](auto& col, std::size_t w) {
-      auto old = col;
-      col.resize(new_to_old.size() * w);
-      for (std::size_t k = 0; k < new_to_old.size(); ++k)
-        for (std::size_t d = 0; d < w; ++d) col[w * k + d] = old[w * new_to_old[k] + d];
-    };
-    by(asleep_, 1), by(quiet_, 1), by(load_, 3), by(prev_, 3), by(ref_, 3);
+    permute_per_grain(asleep_, new_to_old, 1), permute_per_grain(quiet_, new_to_old, 1);
+    permute_per_grain(prev_, new_to_old, 3), permute_per_grain(ref_, new_to_old, 3);
+    load_.resize(3 * new_to_old.size());
     active_valid_ = false;
   }
 
