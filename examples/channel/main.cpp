@@ -20,6 +20,10 @@
 #include "lesdem/io.hpp"
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/vtk.hpp"
+#include "lesdem/parallel.hpp"
+#if defined(LESDEM_HAS_MPI)
+#include <mpi.h>
+#endif
 #include "channel_dns.hpp"
 #include "example_support.hpp"
 
@@ -157,18 +161,32 @@ Params make_preset(const ld::io::CommandLine& cl) {
 
 using ld::examples::median_of;
 
-template <class Sgs>
-int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
-  using Flow = ld::fluid::ChannelFlow<Grid, Sgs, ld::fluid::forcing::ConstantFlowRate, Scheme>;
+// Comm: parallel::Serial, or parallel::Mpi when started under mpirun with more than one rank
+// (an MPI build): the flow in z-slabs, one checkpoint file per rank, everything else written
+// by rank 0 (every rank holds the same reductions: series, profiles, summary).
+template <class Sgs, class Comm = ld::parallel::Serial>
+int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs, Comm comm = {}) {
+  using Flow = ld::fluid::ChannelFlow<Grid, Sgs, ld::fluid::forcing::ConstantFlowRate, Scheme, ld::fluid::poisson::DefaultFft,
+                                      ld::fluid::equations::Incompressible, Comm>;
+  constexpr bool distributed = !std::same_as<Comm, ld::parallel::Serial>;
+  const bool root = comm.rank() == 0;
+  if (distributed && p.vtk_snapshots > 0)
+    throw ld::Error("vtk_snapshots under mpirun (" + std::to_string(comm.size()) + " ranks)", std::to_string(p.vtk_snapshots),
+                    "0 (snapshots of a field split over ranks are not written yet)");
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{p.expansion_ratio, p.first_cell});
-  Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk});
+  Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk}, {}, comm);
   if (cl.check()) {  // --check: the grid and the flow built, the turbulent start laid; nothing run or written
     flow.set_turbulent(p.u_bulk, p.u_tau_guess, p.amplitude, static_cast<std::uint64_t>(p.seed));
     return ld::examples::parameters_checked(cl);
   }
   const fs::path out = cl.out();
-  fs::create_directories(out);
-  const fs::path ckpt = out / "checkpoint.bin";
+  std::error_code made;
+  fs::create_directories(out, made);  // every rank: one may find it made by another
+  if (!fs::is_directory(out)) throw ld::Error("output directory", out.string(), "a directory that can be created");
+  // One checkpoint file per rank in a distributed run, restored at the same rank count.
+  const std::string ckpt_name = distributed ? "checkpoint.rank" + std::to_string(comm.rank()) + "of" + std::to_string(comm.size()) + ".bin"
+                                            : std::string("checkpoint.bin");
+  const fs::path ckpt = out / ckpt_name;
   const double t_end = p.t_spinup + p.t_average;
   // The checkpoint holds the flow (fields, forcing, statistics) and the run's own record: the
   // time series, the largest Courant number, the next snapshot time and the snapshot count. A
@@ -194,7 +212,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
     w.write(ckpt);
   };
   if (!cl.resume().empty()) {
-    const ld::io::CheckpointReader r(fs::path(cl.resume()) / "checkpoint.bin");
+    const ld::io::CheckpointReader r(fs::path(cl.resume()) / ckpt_name);
     flow.load(r);
     if (r.contains("run/series")) {  // a flow's own checkpoint has no run record: a fresh series then
       const auto rows = r.get_vector<double>("run/series");
@@ -213,12 +231,13 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   } else {
     flow.set_turbulent(p.u_bulk, p.u_tau_guess, p.amplitude, static_cast<std::uint64_t>(p.seed));
   }
-  if (!cl.quiet())
+  const bool quiet = cl.quiet() || !root;
+  if (!quiet)
     std::cerr << "lesdem-channel " << p.preset << ": " << p.nx << " x " << p.ny << " x " << p.nz << " cells, dy1 = "
               << grid.dy(0) << " m, centre dy = " << grid.dy(p.ny / 2) << " m, SGS " << p.sgs << ", threads "
-              << ld::max_threads() << "\n";
+              << ld::max_threads() << ", ranks " << comm.size() << "\n";
   ld::ProgressReporter progress(std::cerr, flow.time(), t_end, p.preset,
-                                ld::ProgressOptions{cl.quiet() ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
+                                ld::ProgressOptions{quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
   std::vector<double> step_seconds;
   auto write_vtk = [&]() {
     const std::string name = "channel_" + std::to_string(snap++) + ".vtr";
@@ -254,7 +273,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
       next_ckpt += p.checkpoint_every;
       save_state();
     }
-    if (!cl.quiet()) {
+    if (!quiet) {
       char extra[160];
       std::snprintf(extra, sizeof extra, "u_tau = %.4g m/s  dt = %.3g s (adv %.3g, visc %.3g)",
                     std::sqrt(std::abs(flow.wall_shear_stress())), dt, flow.last_advective_dt(), flow.last_viscous_dt());
@@ -264,10 +283,14 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   progress.finish(flow.time(), flow.steps());
   if (flow.statistics().samples() == 0) flow.sample_statistics();
   save_state();
+  // Every rank has computed the same reductions below (collective); rank 0 writes them.
+  const auto prof = flow.profile();
+  const double max_div = flow.max_divergence() * (p.dt > 0 ? p.dt : flow.stable_dt(p.cfl)) / flow.max_velocity();
+  const double u_bulk_end = flow.bulk_velocity();
+  if (!root) return 0;
   series.write(out / "timeseries.csv");
 
   // ---- profiles in wall units and the DNS comparison
-  const auto prof = flow.profile();
   const double ut = prof.u_tau, nu = p.nu;
   const auto wu = ld::examples::wall_units(prof, nu);
   ld::io::CsvTable table({"y", "y_plus", "u_plus", "urms_plus", "vrms_plus", "wrms_plus", "uv_plus", "k_plus"});
@@ -284,15 +307,16 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
   summary.set("us_per_cell_step", 1e6 * median_of(step_seconds) / static_cast<double>(grid.cells()));
   summary.set("wall_seconds", ld::wall_seconds() - wall0);
   summary.set("threads", ld::max_threads());
+  summary.set("ranks", comm.size());
   summary.set("re_tau", prof.re_tau);
   summary.set("u_tau", prof.u_tau);
   summary.set("tau_w", prof.tau_w);
-  summary.set("u_bulk", flow.bulk_velocity());
-  summary.set("re_bulk", flow.bulk_velocity() * p.ly / p.nu);
+  summary.set("u_bulk", u_bulk_end);
+  summary.set("re_bulk", u_bulk_end * p.ly / p.nu);
   summary.set("driving_acceleration", flow.driving_acceleration());
   summary.set("statistics_samples", prof.samples);
   summary.set("max_courant", max_cfl);
-  summary.set("max_divergence_dt_over_u", flow.max_divergence() * (p.dt > 0 ? p.dt : flow.stable_dt(p.cfl)) / flow.max_velocity());
+  summary.set("max_divergence_dt_over_u", max_div);
   summary.set("dy1_plus", grid.dy(0) * ut / nu);
   summary.set("dy_centre_plus", grid.dy(p.ny / 2) * ut / nu);
   summary.set("dx_plus", grid.dx() * ut / nu);
@@ -332,7 +356,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_main(int argc, char** argv) {
   return ld::examples::example_main(
       argc, argv, "smoke", "out/channel", "lesdem-channel: LES of turbulent plane channel flow, compared with DNS", preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz first_cell expansion_ratio u_bulk nu sgs cw cs cfl dt\n"
@@ -340,8 +364,29 @@ int main(int argc, char** argv) {
       [](const ld::io::CommandLine& cl) {
         const Params p = make_preset(cl);
         cl.check_all_used();
-        if (p.sgs == "none") return run(cl, p, ld::fluid::sgs::None{});
-        if (p.sgs == "smagorinsky") return run(cl, p, ld::fluid::sgs::Smagorinsky{p.cs});
-        return run(cl, p, ld::fluid::sgs::Wale{p.cw});
+        auto with = [&](auto sgs) {
+#if defined(LESDEM_HAS_MPI)
+          const ld::parallel::Mpi world;
+          if (world.size() > 1) return run(cl, p, sgs, world);
+#endif
+          return run(cl, p, sgs);
+        };
+        if (p.sgs == "none") return with(ld::fluid::sgs::None{});
+        if (p.sgs == "smagorinsky") return with(ld::fluid::sgs::Smagorinsky{p.cs});
+        return with(ld::fluid::sgs::Wale{p.cw});
       });
+}
+
+// An MPI build starts MPI around the run (under mpirun or as a singleton): the flow and its
+// solver are gone before MPI_Finalize; the exit status is the worst over the ranks.
+int main(int argc, char** argv) {
+#if defined(LESDEM_HAS_MPI)
+  MPI_Init(&argc, &argv);
+  int status = run_main(argc, argv), worst = 0;
+  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return worst;
+#else
+  return run_main(argc, argv);
+#endif
 }

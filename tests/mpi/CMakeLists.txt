@@ -2,7 +2,7 @@
 # The distributed tests (only with LESDEM_WITH_MPI; scripts/test-mpi): one executable with its
 # own main (MPI_Init and MPI_Finalize around Catch's session), run under mpirun at 1, 2 and 4
 # ranks (4 oversubscribed on a 2-core machine: correctness, not timing), one thread per rank.
-add_executable(lesdem_tests_mpi mpi_main.cpp test_communicator.cpp test_slab_poisson.cpp test_slab_halo.cpp)
+add_executable(lesdem_tests_mpi mpi_main.cpp test_communicator.cpp test_slab_poisson.cpp test_slab_halo.cpp test_slab_channel.cpp)
 target_link_libraries(lesdem_tests_mpi PRIVATE lesdem::lesdem lesdem_warnings Catch2::Catch2)
 target_compile_options(lesdem_tests_mpi PRIVATE -Werror)
 target_include_directories(lesdem_tests_mpi PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # common/ helpers
@@ -12,3 +12,12 @@ foreach(np IN ITEMS 1 2 4)
                    $<TARGET_FILE:lesdem_tests_mpi> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(mpi.ranks_${np} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+
+# lesdem-channel itself under mpirun (the mpi preset builds the examples): summaries at 1, 2
+# and 4 ranks, a per-rank restart, a resume at another rank count refused.
+if(TARGET lesdem-channel)
+  add_test(NAME mpi.channel_example
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/check_channel_ranks.sh $<TARGET_FILE:lesdem-channel>
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
+  set_tests_properties(mpi.channel_example PROPERTIES LABELS mpi TIMEOUT 600)
+endif()

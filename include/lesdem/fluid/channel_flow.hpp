@@ -29,10 +29,15 @@
 #include "lesdem/fluid/metrics.hpp"
 #include "lesdem/fluid/operators.hpp"
 #include "lesdem/fluid/poisson/fft_tridiagonal.hpp"
+#include "lesdem/fluid/poisson/slab_fft_tridiagonal.hpp"
 #include "lesdem/fluid/sgs/none.hpp"
 #include "lesdem/fluid/sgs/subgrid_model.hpp"
+#include "lesdem/fluid/slab_halo.hpp"
 #include "lesdem/fluid/statistics.hpp"
 #include "lesdem/fluid/time/low_storage_rk3.hpp"
+#include "lesdem/fluid/z_slab.hpp"
+#include "lesdem/parallel/communicator.hpp"
+#include "lesdem/parallel/serial.hpp"
 
 namespace lesdem::fluid {
 
@@ -68,10 +73,24 @@ enum class ChannelWall { bottom, top };
 /// \tparam Fft the pressure solver's FftBackend (Fftw when linked, EigenFft otherwise)
 /// \tparam Equations equations::Incompressible (div u = 0, the default) or
 ///         equations::VolumeAveraged (eps in continuity and momentum, eps from the coupler)
+/// \tparam Comm parallel::Serial (the default: the whole grid here) or parallel::Mpi: each
+///         rank holds the z-slab fluid::z_slab(nz, comm) of every field (local k = global k -
+///         slab().k_begin), exchanges its z ghosts with the neighbouring slabs, solves the
+///         pressure with poisson::SlabFftTridiagonal and reduces over the ranks (bulk
+///         velocity, wall stress, energy, time-step limits, statistics). Incompressible only
+///         for now; save / load write and read this rank's slab (one file per rank, restored
+///         at the same rank count).
 template <class Grid, class Sgs = sgs::None, class Forcing = forcing::ConstantFlowRate,
           class TimeScheme = time::LowStorageRK3<time::ExplicitDiffusion>, class Fft = poisson::DefaultFft,
-          class Equations = equations::Incompressible>
+          class Equations = equations::Incompressible, class Comm = parallel::Serial>
 class ChannelFlow {
+  static_assert(parallel::Communicator<Comm>,
+                "lesdem::fluid::ChannelFlow<..., Comm>: Comm must model parallel::Communicator (parallel::Serial, "
+                "parallel::Mpi; see lesdem/parallel/communicator.hpp)");
+  static constexpr bool distributed = !std::same_as<Comm, parallel::Serial>;
+  static_assert(!distributed || !Equations::volume_averaged,
+                "lesdem::fluid::ChannelFlow<..., equations::VolumeAveraged, Comm>: the volume-averaged equations "
+                "run on one rank only so far (their projection's inner products are not reduced over ranks)");
   static_assert(sgs::SubgridModel<Sgs>,
                 "lesdem::fluid::ChannelFlow<Grid, Sgs, ...>: Sgs must model SubgridModel (see fluid/sgs/subgrid_model.hpp)");
   static_assert(forcing::FlowForcing<Forcing>,
@@ -88,6 +107,9 @@ class ChannelFlow {
   using forcing_type = Forcing;          ///< the mean flow forcing
   using time_scheme_type = TimeScheme;   ///< the time scheme
   using equations_type = Equations;      ///< the fluid equations
+  using comm_type = Comm;                ///< the communicator (parallel::Serial: one rank)
+  /// The pressure solver: FftTridiagonal on one rank, SlabFftTridiagonal over MPI ranks.
+  using poisson_type = std::conditional_t<distributed, poisson::SlabFftTridiagonal, poisson::FftTridiagonal<Fft>>;
   /// eps enters continuity and momentum (set_void_fraction each coupling interval).
   static constexpr bool volume_averaged = Equations::volume_averaged;
   static constexpr bool has_nu_t = Sgs::has_viscosity;  ///< an eddy-viscosity field is stored
@@ -100,9 +122,10 @@ class ChannelFlow {
 
   /// Validates every parameter (lesdem::Error on bad input). The flow starts at rest
   /// (volume-averaged: with eps = 1 everywhere until set_void_fraction).
-  ChannelFlow(Grid grid, FluidProperties props, Sgs sgs = {}, Forcing forcing = {}, Equations eq = {})
-      : grid_(std::move(grid)), props_(props), sgs_(sgs), forcing_(forcing), m_(grid_),
-        poisson_(grid_),
+  /// With parallel::Mpi, every rank of comm constructs it (collective: the solver's plans).
+  ChannelFlow(Grid grid, FluidProperties props, Sgs sgs = {}, Forcing forcing = {}, Equations eq = {}, Comm comm = {})
+      : grid_(std::move(grid)), props_(props), sgs_(sgs), forcing_(forcing), comm_(comm),
+        slab_(z_slab(grid_.nz(), comm_)), m_(slab_metrics(grid_, slab_)), poisson_(make_poisson(grid_, comm_)),
         u_(m_.nx, m_.ny, m_.nz, Staggering::face_x), v_(m_.nx, m_.ny, m_.nz, Staggering::face_y),
         w_(m_.nx, m_.ny, m_.nz, Staggering::face_z), p_(m_.nx, m_.ny, m_.nz, Staggering::centre),
         hu_(u_), hv_(v_), hw_(w_), ou_(u_), ov_(v_), ow_(w_), stats_(m_.ny) {
@@ -123,6 +146,10 @@ class ChannelFlow {
   const Forcing& forcing() const { return forcing_; }             ///< the forcing policy
   double time() const { return time_; }                           ///< simulated time, s
   long long steps() const { return steps_; }                      ///< steps taken
+  const Comm& comm() const { return comm_; }                      ///< the communicator
+  /// The planes of the grid this rank holds (all of them with parallel::Serial); the fields'
+  /// local plane k is global plane k + slab().k_begin.
+  const ZSlab& slab() const { return slab_; }
 
   /// Staggered velocity components and kinematic pressure (m^2/s^2), ghosts included,
   /// access f(i, j, k); index conventions in field.hpp. After modifying u, v, w directly,
@@ -160,7 +187,7 @@ class ChannelFlow {
         for (int i = 0; i < m_.nx; ++i) a += u_(i, j, k);
       return a * m_.dy_of(j);
     });
-    return s / (static_cast<double>(m_.nx) * m_.nz * m_.ly);
+    return comm_.sum(s) / (static_cast<double>(m_.nx) * slab_.nz_total * m_.ly);
   }
 
   /// Discrete kinetic energy per unit mass, 1/2 sum(u^2 V) over the staggered volumes, m^5/s^2.
@@ -169,7 +196,7 @@ class ChannelFlow {
   double max_divergence() const {
     Field d(m_.nx, m_.ny, m_.nz, Staggering::centre);
     ops::divergence(m_, u_, v_, w_, d);
-    return max_abs(d);
+    return comm_.max(max_abs(d));
   }
   /// max |div(eps u) + d eps / dt| over the cells, 1/s: the continuity residual of the
   /// equations solved (= max_divergence() for Incompressible).
@@ -179,7 +206,7 @@ class ChannelFlow {
     } else {
       Field d(m_.nx, m_.ny, m_.nz, Staggering::centre);
       va_.mass_residual(m_, u_, v_, w_, d);
-      return max_abs(d);
+      return comm_.max(max_abs(d));
     }
   }
 
@@ -202,14 +229,14 @@ class ChannelFlow {
 
   /// max over faces of |u|, |v|, |w|, m/s.
   double max_velocity() const {
-    return detail::reduce("lesdem::fluid::maxvel", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
+    return comm_.max(detail::reduce("lesdem::fluid::maxvel", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
       const int j = static_cast<int>(jj);
       double a = 0.0;
       for (int k = 0; k < m_.nz; ++k)
         for (int i = 0; i < m_.nx; ++i)
           a = std::max({a, std::abs(u_(i, j, k)), std::abs(v_(i, j, k)), std::abs(w_(i, j, k))});
       return a;
-    }, max2);
+    }, max2));
   }
 
   /// Largest stable time step, s: min(cfl / max(|u|/dx + |v|/dy + |w|/dz),
@@ -222,7 +249,7 @@ class ChannelFlow {
     const double ix2 = m_.idx * m_.idx, iz2 = m_.idz * m_.idz;
     const auto sj = u_.stride_j();
     struct Two { double adv, vis; };
-    const Two r = detail::reduce<Two>("lesdem::fluid::stable_dt", m_.ny, work(), Two{0, 0}, [&](std::ptrdiff_t jj) {
+    const Two local = detail::reduce<Two>("lesdem::fluid::stable_dt", m_.ny, work(), Two{0, 0}, [&](std::ptrdiff_t jj) {
       const int j = static_cast<int>(jj);
       const double iy = m_.idy[j + 1];
       Two t{0, 0};
@@ -241,6 +268,7 @@ class ChannelFlow {
       }
       return t;
     }, [](Two a, Two b) { return Two{std::max(a.adv, b.adv), std::max(a.vis, b.vis)}; });
+    const Two r{comm_.max(local.adv), comm_.max(local.vis)};
     const double dt_adv = r.adv > 0 ? cfl / r.adv : std::numeric_limits<double>::infinity();
     const double dt_vis = 1.65 / (4.0 * r.vis);
     last_dt_adv_ = dt_adv;
@@ -405,6 +433,9 @@ class ChannelFlow {
       state = state * 6364136223846793005ull + 1442695040888963407ull;
       return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
     };
+    // A slab draws the numbers of its own planes: skip those of the planes before it (two per
+    // cell of a plane), so every rank count gives the serial field.
+    for (std::int64_t n = 0, skip = 2 * static_cast<std::int64_t>(slab_.k_begin) * m_.nx * m_.ny; n < skip; ++n) rnd();
     const double A = amplitude * ub, twopi = 2.0 * std::numbers::pi;
     const double nz_streak = std::max(1.0, std::round(m_.lz * u_tau / (150.0 * nu)));  // lambda_z+ ~ 150
     const double nx_wave = std::max(1.0, std::round(m_.lx * u_tau / (600.0 * nu)));   // lambda_x+ ~ 600
@@ -419,7 +450,8 @@ class ChannelFlow {
     for (int k = 0; k < m_.nz; ++k)
       for (int j = 0; j <= m_.ny; ++j)
         for (int i = 0; i < m_.nx; ++i) {
-          const double xc = (i + 0.5) * m_.dx, zc = (k + 0.5) * m_.dz, zk = k * m_.dz;
+          const int kg = k + slab_.k_begin;  // the global plane
+          const double xc = (i + 0.5) * m_.dx, zc = (kg + 0.5) * m_.dz, zk = kg * m_.dz;
           if (j > 0 && j < m_.ny) {
             const double yf = grid_.yf(j);
             v_(i, j, k) = (psi(xc, yf, zk + m_.dz) - psi(xc, yf, zk)) * m_.idz;
@@ -451,7 +483,8 @@ class ChannelFlow {
   /// Adds one sample of the current field to the running statistics.
   void sample_statistics() {
     if (!ready_) refresh();
-    stats_.sample(m_, u_, v_, w_);
+    if constexpr (distributed) stats_.sample(m_, u_, v_, w_, comm_, slab_.nz_total);
+    else stats_.sample(m_, u_, v_, w_);
   }
   const Statistics& statistics() const { return stats_; }  ///< the running averages
   Statistics& statistics() { return stats_; }              ///< the running averages (reset, restore)
@@ -479,6 +512,11 @@ class ChannelFlow {
     wr.put(prefix + "nx", std::int64_t{m_.nx});
     wr.put(prefix + "ny", std::int64_t{m_.ny});
     wr.put(prefix + "nz", std::int64_t{m_.nz});
+    if constexpr (distributed) {  // a slab's checkpoint: which planes of how many, at how many ranks
+      wr.put(prefix + "slab/nz_total", std::int64_t{slab_.nz_total});
+      wr.put(prefix + "slab/k_begin", std::int64_t{slab_.k_begin});
+      wr.put(prefix + "slab/ranks", std::int64_t{comm_.size()});
+    }
     wr.put(prefix + "lx", m_.lx);
     wr.put(prefix + "ly", m_.ly);
     wr.put(prefix + "lz", m_.lz);
@@ -515,6 +553,11 @@ class ChannelFlow {
     need("nx", m_.nx);
     need("ny", m_.ny);
     need("nz", m_.nz);
+    if constexpr (distributed) {
+      need("slab/ranks", comm_.size());
+      need("slab/nz_total", slab_.nz_total);
+      need("slab/k_begin", slab_.k_begin);
+    }
     const auto yf = rd.template get_vector<double>(prefix + "yf");
     if (yf != grid_.y_faces() || rd.get_double(prefix + "lx") != m_.lx || rd.get_double(prefix + "lz") != m_.lz)
       throw Error("checkpoint grid" + where, "different coordinates", "the grid of this flow");
@@ -579,7 +622,7 @@ class ChannelFlow {
         nut_(i, ny, k) = -nut_(i, ny - 1, k);
       }
     });
-    exchange_periodic(nut_);
+    fluid::exchange_periodic(nut_, slab_, comm_);
   }
 
  private:
@@ -593,7 +636,7 @@ class ChannelFlow {
   }
   double kinetic_energy_of(const Field& a, const Field& b, const Field& c) const {
     const double dv = m_.dx * m_.dz;
-    return 0.5 * dv * detail::reduce("lesdem::fluid::ke", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
+    return 0.5 * dv * comm_.sum(detail::reduce("lesdem::fluid::ke", m_.ny, work(), 0.0, [&](std::ptrdiff_t jj) {
       const int j = static_cast<int>(jj);
       double s = 0.0, sv = 0.0;
       for (int k = 0; k < m_.nz; ++k)
@@ -602,7 +645,24 @@ class ChannelFlow {
           if (j > 0) sv += b(i, j, k) * b(i, j, k);
         }
       return s * m_.dy_of(j) + sv * m_.dyc_of(j);
-    });
+    }));
+  }
+
+  // The metrics of this rank's planes: the whole grid's, with nz the slab's (dz and lz stay
+  // the whole grid's, so every rank's stencils are the serial ones).
+  static Metrics slab_metrics(const Grid& g, const ZSlab& s) {
+    Metrics m(g);
+    m.nz = s.nz;
+    return m;
+  }
+  static poisson_type make_poisson(const Grid& g, const Comm& comm) {
+    if constexpr (distributed) return poisson_type(g, comm);
+    else return poisson_type(g);
+  }
+  // Wall ghosts, then the periodic images (over the slabs with MPI).
+  void update_ghosts(Field& f) const {
+    apply_wall_ghosts(f);
+    fluid::exchange_periodic(f, slab_, comm_);
   }
 
   std::ptrdiff_t work() const { return static_cast<std::ptrdiff_t>(m_.nx) * m_.ny * m_.nz; }
@@ -687,15 +747,17 @@ class ChannelFlow {
         for (int i = 0; i < m_.nx; ++i) a += u_(i, bottom ? 0 : m_.ny - 1, k);
       return a;
     });
-    return props_.viscosity * s / ((bottom && top ? 2.0 : 1.0) * m_.nx * m_.nz) / grid_.yc(0);
+    return props_.viscosity * comm_.sum(s) / ((bottom && top ? 2.0 : 1.0) * m_.nx * slab_.nz_total) / grid_.yc(0);
   }
 
   Grid grid_;
   FluidProperties props_;
   [[no_unique_address]] Sgs sgs_;
   Forcing forcing_;
+  [[no_unique_address]] Comm comm_;
+  ZSlab slab_;
   Metrics m_;
-  poisson::FftTridiagonal<Fft> poisson_;
+  poisson_type poisson_;
   Field u_, v_, w_, p_;
   Field hu_, hv_, hw_, ou_, ov_, ow_;
   [[no_unique_address]] nu_t_storage nut_{};

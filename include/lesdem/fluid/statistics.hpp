@@ -40,28 +40,27 @@ class Statistics {
 
   /// Adds one sample of the current field (ghosts valid).
   void sample(const Metrics& m, const Field& u, const Field& v, const Field& w) {
-    const auto sj = u.stride_j();
     const double inv = 1.0 / (static_cast<double>(m.nx) * m.nz);
     detail::loop("lesdem::fluid::statistics", ny_, static_cast<std::ptrdiff_t>(m.nx) * m.ny * m.nz, [&](std::ptrdiff_t jj) {
       const int j = static_cast<int>(jj);
-      double s[nq] = {0, 0, 0, 0, 0, 0, 0};
-      const double* U = u.data(); const double* V = v.data(); const double* W = w.data();
-      for (int k = 0; k < m.nz; ++k) {
-        const std::ptrdiff_t c0 = u.index(0, j, k);
-        for (int i = 0; i < m.nx; ++i) {
-          const std::ptrdiff_t c = c0 + i;
-          const double uc = 0.5 * (U[c] + U[c + 1]), vc = 0.5 * (V[c] + V[c + sj]);
-          s[0] += U[c];
-          s[1] += vc;
-          s[2] += W[c];
-          s[3] += U[c] * U[c];
-          s[4] += 0.5 * (V[c] * V[c] + V[c + sj] * V[c + sj]);
-          s[5] += W[c] * W[c];
-          s[6] += uc * vc;
-        }
-      }
+      double s[nq];
+      row_sums(m, u, v, w, j, s);
       for (int q = 0; q < nq; ++q) sums_[static_cast<std::size_t>(nq * j + q)] += s[q] * inv;
     });
+    ++samples_;
+  }
+  /// The same sample of a field held in z-slabs over the ranks of comm (m: this rank's
+  /// planes, nz_total: the whole grid's): each row's sums are added over the ranks (in rank
+  /// order: the same bits on every rank) before they are averaged.
+  /// \tparam Comm a parallel::Communicator
+  template <class Comm>
+  void sample(const Metrics& m, const Field& u, const Field& v, const Field& w, const Comm& comm, int nz_total) {
+    std::vector<double> rows(sums_.size(), 0.0);
+    detail::loop("lesdem::fluid::statistics", ny_, static_cast<std::ptrdiff_t>(m.nx) * m.ny * m.nz,
+                 [&](std::ptrdiff_t jj) { row_sums(m, u, v, w, static_cast<int>(jj), rows.data() + nq * jj); });
+    comm.sum_in_place(rows);
+    const double inv = 1.0 / (static_cast<double>(m.nx) * nz_total);
+    for (std::size_t n = 0; n < rows.size(); ++n) sums_[n] += rows[n] * inv;
     ++samples_;
   }
 
@@ -115,6 +114,27 @@ class Statistics {
   }
 
  private:
+  // Row j's plane sums of u, v, w, uu, vv, ww, uv into s[0..nq).
+  static void row_sums(const Metrics& m, const Field& u, const Field& v, const Field& w, int j, double* out) {
+    const auto sj = u.stride_j();
+    double s[nq] = {0, 0, 0, 0, 0, 0, 0};  // local: the sums stay in registers
+    const double* U = u.data(); const double* V = v.data(); const double* W = w.data();
+    for (int k = 0; k < m.nz; ++k) {
+      const std::ptrdiff_t c0 = u.index(0, j, k);
+      for (int i = 0; i < m.nx; ++i) {
+        const std::ptrdiff_t c = c0 + i;
+        const double uc = 0.5 * (U[c] + U[c + 1]), vc = 0.5 * (V[c] + V[c + sj]);
+        s[0] += U[c];
+        s[1] += vc;
+        s[2] += W[c];
+        s[3] += U[c] * U[c];
+        s[4] += 0.5 * (V[c] * V[c] + V[c + sj] * V[c + sj]);
+        s[5] += W[c] * W[c];
+        s[6] += uc * vc;
+      }
+    }
+    for (int q = 0; q < nq; ++q) out[q] = s[q];
+  }
   int ny_ = 0;
   std::vector<double> sums_;
   long long samples_ = 0;

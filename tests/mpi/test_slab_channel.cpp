@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// ChannelFlow over z-slabs against the serial solver: the same turbulent start on every rank
+// count (the random draws of the planes before a slab skipped), then 20 RK3 steps, with the
+// Wale model and explicit diffusion (the barchan scene's fluid) and without a model under
+// Crank-Nicolson; grids whose nz divides by the rank count and one that leaves a rank short
+// (10 planes: 3, 3, 3, 1 at 4 ranks). Every rank runs the serial solver on the whole grid as
+// the reference. Tolerances: the fields to 1e-12 of their maximum after 20 steps (the
+// distributed pressure solve and the rank-ordered sums differ from the serial ones in the
+// last bits; measured: u, v, w <= 8e-15, p <= 7e-14 at 1, 2 and 4 ranks), the reductions
+// (bulk velocity, energy, wall stress, time-step limit, statistics) to 1e-11 relative. A
+// restart from per-rank checkpoints continues bit for bit.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <utility>
+
+#include "lesdem/fluid/channel_flow.hpp"
+#include "lesdem/fluid/sgs/wale.hpp"
+#include "lesdem/fluid/time/low_storage_rk3.hpp"
+#include "lesdem/grid.hpp"
+#include "lesdem/io/checkpoint.hpp"
+#include "lesdem/parallel.hpp"
+
+using namespace lesdem;
+using namespace lesdem::fluid;
+using Geo = grid::ChannelGrid<grid::GeometricStretching>;
+
+namespace {
+template <class Sgs, class Time, class Comm>
+using Flow = ChannelFlow<Geo, Sgs, forcing::ConstantFlowRate, Time, poisson::DefaultFft, equations::Incompressible, Comm>;
+
+double max_abs(const Field& f) {
+  double m = 0.0;
+  for (int k = 0; k < f.nz(); ++k)
+    for (int j = 0; j < f.ny(); ++j)
+      for (int i = 0; i < f.nx(); ++i) m = std::max(m, std::abs(f(i, j, k)));
+  return m;
+}
+// max over the ranks of |slab - whole's planes| / max |whole| (interior values).
+double relative_difference(const parallel::Mpi& comm, const Field& part, const ZSlab& s, const Field& whole) {
+  double d = 0.0;
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < part.ny(); ++j)
+      for (int i = 0; i < part.nx(); ++i) d = std::max(d, std::abs(part(i, j, k) - whole(i, j, s.k_begin + k)));
+  return comm.max(d) / max_abs(whole);
+}
+double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+template <class Sgs, class Time>
+void compare(int nz, const char* what) {
+  const parallel::Mpi comm;
+  const Geo g(2.0, 1.0, 1.0, 16, 16, nz, grid::GeometricStretching{2.0});
+  const FluidProperties props{1000.0, 1.0 / 2000.0};
+  Flow<Sgs, Time, parallel::Serial> serial(g, props);
+  Flow<Sgs, Time, parallel::Mpi> slab(g, props, {}, {}, {}, comm);
+  REQUIRE(slab.slab().nz_total == nz);
+  serial.set_turbulent(1.0, 0.06, 0.2, 777);
+  slab.set_turbulent(1.0, 0.06, 0.2, 777);
+  const ZSlab& s = slab.slab();
+  INFO(what << ", nz " << nz << ", " << comm.size() << " ranks");
+  CHECK(relative_difference(comm, slab.u(), s, serial.u()) < 1e-13);
+  CHECK(relative_difference(comm, slab.w(), s, serial.w()) < 1e-13);
+  const double dt = serial.stable_dt(0.5);
+  CHECK(relative(slab.stable_dt(0.5), dt) < 1e-12);
+  for (int n = 0; n < 20; ++n) {
+    serial.step(dt);
+    slab.step(dt);
+    if (n % 5 == 4) serial.sample_statistics(), slab.sample_statistics();
+  }
+  const double du = relative_difference(comm, slab.u(), s, serial.u()), dv = relative_difference(comm, slab.v(), s, serial.v()),
+               dw = relative_difference(comm, slab.w(), s, serial.w()), dp = relative_difference(comm, slab.p(), s, serial.p());
+  if (comm.rank() == 0)
+    std::printf("slab channel, %s, %d ranks, 16 x 16 x %d, 20 steps: max relative difference u %.2e v %.2e w %.2e p %.2e\n",
+                what, comm.size(), nz, du, dv, dw, dp);
+  CHECK(du < 1e-12);
+  CHECK(dv < 1e-12);
+  CHECK(dw < 1e-12);
+  CHECK(dp < 1e-12);
+  CHECK(relative(slab.bulk_velocity(), serial.bulk_velocity()) < 1e-11);
+  CHECK(relative(slab.kinetic_energy(), serial.kinetic_energy()) < 1e-11);
+  CHECK(relative(slab.wall_shear_stress(), serial.wall_shear_stress()) < 1e-11);
+  CHECK(relative(slab.stable_dt(0.5), serial.stable_dt(0.5)) < 1e-11);
+  CHECK(slab.max_divergence() < 1e-9);
+  const auto ps = serial.profile(), pd = slab.profile();
+  REQUIRE(pd.samples == ps.samples);
+  double dprof = 0.0;
+  for (std::size_t j = 0; j < ps.u.size(); ++j)
+    dprof = std::max({dprof, std::abs(pd.u[j] - ps.u[j]), std::abs(pd.uu[j] - ps.uu[j]), std::abs(pd.uv[j] - ps.uv[j])});
+  CHECK(dprof < 1e-11);
+  CHECK(relative(pd.u_tau, ps.u_tau) < 1e-11);
+}
+}  // namespace
+
+TEST_CASE("slab channel: the Wale channel over ranks follows the serial one", "[mpi][channel]") {
+  for (int nz : {12, 10}) compare<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>>(nz, "Wale, explicit diffusion");
+}
+
+TEST_CASE("slab channel: the Crank-Nicolson channel over ranks follows the serial one", "[mpi][channel]") {
+  for (int nz : {12, 10}) compare<sgs::None, time::LowStorageRK3<time::CrankNicolsonWallNormal>>(nz, "no model, Crank-Nicolson");
+}
+
+TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for bit", "[mpi][channel][restart]") {
+  const parallel::Mpi comm;
+  const Geo g(2.0, 1.0, 1.0, 16, 16, 10, grid::GeometricStretching{2.0});
+  const FluidProperties props{1000.0, 1.0 / 2000.0};
+  using F = Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Mpi>;
+  F run(g, props, {}, {}, {}, comm);
+  run.set_turbulent(1.0, 0.06, 0.2, 99);
+  const double dt = run.stable_dt(0.5);
+  for (int n = 0; n < 10; ++n) run.step(dt);
+  // One file per rank, named by the rank count too (the 1-, 2- and 4-rank runs may overlap).
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("lesdem_slab_channel_" + std::to_string(comm.size()) + "_" + std::to_string(comm.rank()) + ".ckpt");
+  io::save_checkpoint(path, run);
+  F resumed(g, props, {}, {}, {}, comm);
+  io::load_checkpoint(path, resumed);
+  std::filesystem::remove(path);
+  for (int n = 0; n < 10; ++n) run.step(dt), resumed.step(dt);
+  std::int64_t differ = 0;
+  for (const auto& [a, b] : {std::pair{&run.u(), &resumed.u()}, {&run.v(), &resumed.v()}, {&run.w(), &resumed.w()}, {&run.p(), &resumed.p()}})
+    for (std::size_t c = 0; c < a->size(); ++c) differ += a->span()[c] != b->span()[c];
+  CHECK(comm.sum(differ) == 0);
+  CHECK(resumed.time() == run.time());
+  CHECK(resumed.steps() == run.steps());
+}
