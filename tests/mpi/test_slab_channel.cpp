@@ -8,7 +8,9 @@
 // distributed pressure solve and the rank-ordered sums differ from the serial ones in the
 // last bits; measured: u, v, w <= 8e-15, p <= 7e-14 at 1, 2 and 4 ranks), the reductions
 // (bulk velocity, energy, wall stress, time-step limit, statistics) to 1e-11 relative. A
-// restart from per-rank checkpoints continues bit for bit.
+// restart from per-rank checkpoints continues bit for bit. The volume-averaged equations over
+// a moving bed of eps 0.45 (the projection iterating, ~12 CG iterations a step) follow the
+// serial solver to 1e-9 (measured: the same iteration counts, fields within 5e-14).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "lesdem/fluid/channel_flow.hpp"
 #include "lesdem/fluid/sgs/wale.hpp"
@@ -127,4 +130,66 @@ TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for b
   CHECK(comm.sum(differ) == 0);
   CHECK(resumed.time() == run.time());
   CHECK(resumed.steps() == run.steps());
+}
+
+namespace {
+// A bed of eps 0.45 below a wavy surface (a pile-like bump), 1 above, smooth over a few
+// cells; `shift` moves the bump downstream (a moving bed: d eps / dt != 0).
+std::vector<double> bed(const Geo& g, const ZSlab& s, double shift) {
+  std::vector<double> e(static_cast<std::size_t>(g.nx()) * g.ny() * s.nz);
+  for (int k = 0; k < s.nz; ++k)
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = 0; i < g.nx(); ++i) {
+        const double x = (i + 0.5) * g.dx(), z = (s.k_begin + k + 0.5) * g.dz();
+        const double top = 0.15 + 0.1 * std::exp(-((x - 1.0 - shift) * (x - 1.0 - shift) + (z - 0.5) * (z - 0.5)) / 0.05);
+        const double t = std::clamp((g.yc(j) - top) / 0.05 + 0.5, 0.0, 1.0);
+        e[static_cast<std::size_t>(i) + static_cast<std::size_t>(g.nx()) * (j + static_cast<std::size_t>(g.ny()) * k)] = 0.45 + 0.55 * t;
+      }
+  return e;
+}
+
+template <class Sgs, class Time>
+void compare_volume_averaged(int nz, const char* what) {
+  const parallel::Mpi comm;
+  const Geo g(2.0, 1.0, 1.0, 16, 16, nz, grid::GeometricStretching{2.0});
+  const FluidProperties props{1000.0, 1.0 / 2000.0};
+  using Va = equations::VolumeAveraged;
+  ChannelFlow<Geo, Sgs, forcing::ConstantFlowRate, Time, poisson::DefaultFft, Va, parallel::Serial> serial(g, props);
+  ChannelFlow<Geo, Sgs, forcing::ConstantFlowRate, Time, poisson::DefaultFft, Va, parallel::Mpi> slab(g, props, {}, {}, {}, comm);
+  const ZSlab& s = slab.slab();
+  const ZSlab whole{nz, 0, nz};
+  serial.set_turbulent(1.0, 0.06, 0.2, 4242);
+  slab.set_turbulent(1.0, 0.06, 0.2, 4242);
+  const double dt = 0.5 * serial.stable_dt(0.5);
+  int iterations_serial = 0, iterations_slab = 0;
+  for (int n = 0; n < 10; ++n) {
+    const double shift = 0.02 * n;
+    serial.set_void_fraction(bed(g, whole, shift), n == 0 ? 0.0 : dt);
+    slab.set_void_fraction(bed(g, s, shift), n == 0 ? 0.0 : dt);
+    serial.step(dt);
+    slab.step(dt);
+    iterations_serial += serial.pressure_iterations(), iterations_slab += slab.pressure_iterations();
+  }
+  const double du = relative_difference(comm, slab.u(), s, serial.u()), dv = relative_difference(comm, slab.v(), s, serial.v()),
+               dw = relative_difference(comm, slab.w(), s, serial.w()), dp = relative_difference(comm, slab.p(), s, serial.p());
+  if (comm.rank() == 0)
+    std::printf("slab channel, volume-averaged, %s, %d ranks, 16 x 16 x %d, 10 steps over a moving bed (CG iterations %d "
+                "serial, %d slabs): max relative difference u %.2e v %.2e w %.2e p %.2e\n",
+                what, comm.size(), nz, iterations_serial, iterations_slab, du, dv, dw, dp);
+  INFO(what << ", nz " << nz << ", " << comm.size() << " ranks");
+  CHECK(iterations_serial > 10);  // the bed makes the projection iterate
+  CHECK(du < 1e-9);
+  CHECK(dv < 1e-9);
+  CHECK(dw < 1e-9);
+  CHECK(dp < 1e-9);
+  CHECK(relative(slab.bulk_velocity(), serial.bulk_velocity()) < 1e-11);
+  CHECK(relative(slab.max_mass_residual(), serial.max_mass_residual()) < 1e-6);  // the same continuity residual
+}
+}  // namespace
+
+TEST_CASE("slab channel: the volume-averaged channel over a moving bed follows the serial one", "[mpi][channel]") {
+  for (int nz : {12, 10}) {
+    compare_volume_averaged<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>>(nz, "Wale, explicit diffusion");
+    compare_volume_averaged<sgs::None, time::LowStorageRK3<time::CrankNicolsonWallNormal>>(nz, "no model, Crank-Nicolson");
+  }
 }

@@ -77,8 +77,8 @@ enum class ChannelWall { bottom, top };
 ///         rank holds the z-slab fluid::z_slab(nz, comm) of every field (local k = global k -
 ///         slab().k_begin), exchanges its z ghosts with the neighbouring slabs, solves the
 ///         pressure with poisson::SlabFftTridiagonal and reduces over the ranks (bulk
-///         velocity, wall stress, energy, time-step limits, statistics). Incompressible only
-///         for now; save / load write and read this rank's slab (one file per rank, restored
+///         velocity, wall stress, energy, time-step limits, statistics, the volume-averaged
+///         projection's inner products); save / load write and read this rank's slab (one file per rank, restored
 ///         at the same rank count).
 template <class Grid, class Sgs = sgs::None, class Forcing = forcing::ConstantFlowRate,
           class TimeScheme = time::LowStorageRK3<time::ExplicitDiffusion>, class Fft = poisson::DefaultFft,
@@ -88,9 +88,7 @@ class ChannelFlow {
                 "lesdem::fluid::ChannelFlow<..., Comm>: Comm must model parallel::Communicator (parallel::Serial, "
                 "parallel::Mpi; see lesdem/parallel/communicator.hpp)");
   static constexpr bool distributed = !std::same_as<Comm, parallel::Serial>;
-  static_assert(!distributed || !Equations::volume_averaged,
-                "lesdem::fluid::ChannelFlow<..., equations::VolumeAveraged, Comm>: the volume-averaged equations "
-                "run on one rank only so far (their projection's inner products are not reduced over ranks)");
+
   static_assert(sgs::SubgridModel<Sgs>,
                 "lesdem::fluid::ChannelFlow<Grid, Sgs, ...>: Sgs must model SubgridModel (see fluid/sgs/subgrid_model.hpp)");
   static_assert(forcing::FlowForcing<Forcing>,
@@ -118,7 +116,7 @@ class ChannelFlow {
   /// Field when has_nu_t, else an empty placeholder.
   using nu_t_storage = std::conditional_t<has_nu_t, Field, detail::NoField>;
   /// The void-fraction state when volume_averaged, else an empty placeholder.
-  using averaging_storage = std::conditional_t<volume_averaged, detail::VolumeAveraging, detail::NoField>;
+  using averaging_storage = std::conditional_t<volume_averaged, detail::VolumeAveraging<Comm>, detail::NoField>;
 
   /// Validates every parameter (lesdem::Error on bad input). The flow starts at rest
   /// (volume-averaged: with eps = 1 everywhere until set_void_fraction).
@@ -134,7 +132,7 @@ class ChannelFlow {
     forcing_.validate();
     eq.validate();
     if constexpr (has_nu_t) nut_ = Field(m_.nx, m_.ny, m_.nz, Staggering::centre);
-    if constexpr (volume_averaged) va_ = detail::VolumeAveraging(m_, eq);
+    if constexpr (volume_averaged) va_ = detail::VolumeAveraging<Comm>(m_, eq, comm_, slab_);
     if constexpr (!Forcing::holds_flow_rate) f_drive_ = forcing_.acceleration;
     else if (forcing_.bulk_velocity != 0.0) target_ub_ = forcing_.bulk_velocity, target_set_ = true;
   }
@@ -211,8 +209,9 @@ class ChannelFlow {
   }
 
   /// Volume-averaged only: the fluid volume fraction of every cell for the coming step,
-  /// cells numbered c = i + nx (j + ny k), each in (0, 1]; `dt` (s) is the time since the
-  /// previous call (0: none), which gives d eps / dt for continuity.
+  /// cells numbered c = i + nx (j + ny k) (k local to the slab() over MPI ranks), each in
+  /// (0, 1]; `dt` (s) is the time since the previous call (0: none), which gives d eps / dt
+  /// for continuity.
   void set_void_fraction(std::span<const double> cells, double dt) requires volume_averaged { va_.set(m_, cells, dt); }
   /// Volume-averaged only: eps at cell centres (ghosts valid).
   const Field& void_fraction() const requires volume_averaged { return va_.eps(); }
@@ -575,7 +574,7 @@ class ChannelFlow {
     const bool target_set = rd.get_int64(prefix + "target_set") != 0;
     if constexpr (volume_averaged) {
       // a single-phase state (e.g. a spin-up written by the incompressible solver) starts at eps = 1
-      detail::VolumeAveraging va(m_, va_.options());
+      detail::VolumeAveraging<Comm> va(m_, va_.options(), comm_, slab_);
       if (rd.contains(prefix + "va/eps")) va.load(m_, rd, prefix + "va/");
       Field phi(m_.nx, m_.ny, m_.nz, Staggering::centre);
       if constexpr (implicit_y)

@@ -3,11 +3,14 @@
 // void fraction at centres and faces, its rate of change, the advection correction
 // (skew-symmetric form -> (u . grad) u), the source divided by eps, and the projection
 // onto div(eps u) = -d eps / dt by preconditioned conjugate gradients (equations/
-// volume_averaged.hpp has the equations and what is left out).
+// volume_averaged.hpp has the equations and what is left out). Over MPI ranks (Comm =
+// parallel::Mpi) the fields are the rank's z-slab: ghosts are exchanged between slabs, and the
+// projection's inner products and the preconditioner's plane means are reduced over the ranks.
 // IWYU pragma: private, include <lesdem/fluid.hpp>
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -21,15 +24,26 @@
 #include "lesdem/fluid/halo.hpp"
 #include "lesdem/fluid/metrics.hpp"
 #include "lesdem/fluid/operators.hpp"
+#include "lesdem/fluid/slab_halo.hpp"
+#include "lesdem/fluid/z_slab.hpp"
+#include "lesdem/parallel/serial.hpp"
 
 namespace lesdem::fluid::detail {
 
-/// The volume-averaged part of a ChannelFlow's state and its kernels.
+/// The volume-averaged part of a ChannelFlow's state and its kernels (on the slab of this
+/// rank of comm; the whole grid with parallel::Serial).
+template <class Comm = parallel::Serial>
 class VolumeAveraging {
  public:
   VolumeAveraging() = default;
+  /// The whole grid of m on one rank.
   VolumeAveraging(const Metrics& m, equations::VolumeAveraged opt)
-      : opt_(opt), eps_(m.nx, m.ny, m.nz, Staggering::centre), ex_(m.nx, m.ny, m.nz, Staggering::face_x),
+    requires std::same_as<Comm, parallel::Serial>
+      : VolumeAveraging(m, opt, Comm{}, ZSlab{m.nz, 0, m.nz}) {}
+  /// m: the metrics of this rank's planes `slab` (the slab's plane count, the whole grid's spacing).
+  VolumeAveraging(const Metrics& m, equations::VolumeAveraged opt, Comm comm, ZSlab slab)
+      : opt_(opt), comm_(comm), slab_(slab),
+        eps_(m.nx, m.ny, m.nz, Staggering::centre), ex_(m.nx, m.ny, m.nz, Staggering::face_x),
         ey_(m.nx, m.ny, m.nz, Staggering::face_y), ez_(m.nx, m.ny, m.nz, Staggering::face_z),
         deps_(m.nx, m.ny, m.nz, Staggering::centre), div_(deps_), b_(deps_), r_(deps_), z_(deps_), d_(deps_),
         q_(deps_) {
@@ -39,6 +53,8 @@ class VolumeAveraging {
   }
 
   const equations::VolumeAveraged& options() const { return opt_; }
+  const Comm& comm() const { return comm_; }  ///< the communicator
+  const ZSlab& slab() const { return slab_; }  ///< this rank's planes
   const Field& eps() const { return eps_; }  ///< eps at cell centres, ghosts valid
   /// eps on the faces of one staggering (the arithmetic mean of the two cells; 0 on walls).
   const Field& face_eps(Staggering s) const {
@@ -46,7 +62,7 @@ class VolumeAveraging {
   }
   int last_iterations() const { return iterations_; }  ///< CG iterations of the last projection
 
-  /// New eps per cell (c = i + nx (j + ny k), each in (0, 1]); dt (s) since the previous
+  /// New eps per cell of this rank's planes (c = i + nx (j + ny k), k local, each in (0, 1]); dt (s) since the previous
   /// eps, or 0 when there is none: d eps / dt = (eps - eps_previous) / dt, else 0.
   void set(const Metrics& m, std::span<const double> cells, double dt) {
     const std::size_t n = static_cast<std::size_t>(m.nx) * m.ny * m.nz;
@@ -216,13 +232,12 @@ class VolumeAveraging {
         Y[c] = j == 0 || j == m.ny ? 0.0 : 0.5 * (E[c - sj] + E[c]);  // no flux through the walls
       }
     });
-    exchange_periodic(ex_);
-    exchange_periodic(ey_);
-    exchange_periodic(ez_);
-    // plane means for the preconditioner (walls: 1, they carry no flux either way)
-    row_eps_.assign(static_cast<std::size_t>(m.ny), 0.0);
-    row_face_eps_.assign(static_cast<std::size_t>(m.ny) + 1, 1.0);
-    const double per = 1.0 / (static_cast<double>(m.nx) * m.nz);
+    fluid::exchange_periodic(ex_, slab_, comm_);
+    fluid::exchange_periodic(ey_, slab_, comm_);
+    fluid::exchange_periodic(ez_, slab_, comm_);
+    // plane means for the preconditioner (walls: 1, they carry no flux either way); each
+    // rank's plane sums added over the ranks (rank order: the same weights on every rank)
+    std::vector<double> sums(2 * (static_cast<std::size_t>(m.ny) + 1), 0.0);  // eps rows, then y-face rows
     for (int j = 0; j <= m.ny; ++j) {
       double se = 0.0, sf = 0.0;
       for (int k = 0; k < m.nz; ++k)
@@ -230,8 +245,15 @@ class VolumeAveraging {
           if (j < m.ny) se += eps_(i, j, k);
           sf += ey_(i, j, k);
         }
-      if (j < m.ny) row_eps_[j] = se * per;
-      if (j > 0 && j < m.ny) row_face_eps_[j] = sf * per;
+      sums[static_cast<std::size_t>(j)] = se, sums[static_cast<std::size_t>(m.ny + 1 + j)] = sf;
+    }
+    comm_.sum_in_place(sums);
+    row_eps_.assign(static_cast<std::size_t>(m.ny), 0.0);
+    row_face_eps_.assign(static_cast<std::size_t>(m.ny) + 1, 1.0);
+    const double per = 1.0 / (static_cast<double>(m.nx) * slab_.nz_total);
+    for (int j = 0; j <= m.ny; ++j) {
+      if (j < m.ny) row_eps_[j] = sums[static_cast<std::size_t>(j)] * per;
+      if (j > 0 && j < m.ny) row_face_eps_[j] = sums[static_cast<std::size_t>(m.ny + 1 + j)] * per;
     }
     weights_changed_ = true;
   }
@@ -269,7 +291,7 @@ class VolumeAveraging {
       }
       return t * m.dy[j + 1];
     });
-    return s / (static_cast<double>(m.nx) * m.nz);
+    return comm_.sum(s) / (static_cast<double>(m.nx) * slab_.nz_total);
   }
   // z = M^-1 r, M = div(eps_row grad) with eps_row the plane mean of eps per row (and per
   // y-face), which the direct solver inverts exactly: a flat bed converges at once, a local
@@ -296,7 +318,12 @@ class VolumeAveraging {
       }
       return t * m.dy[j + 1];
     });
-    return s / (static_cast<double>(m.nx) * m.nz);
+    return comm_.sum(s) / (static_cast<double>(m.nx) * slab_.nz_total);
+  }
+  // Wall ghosts, then the periodic images (over the slabs with MPI).
+  void update_ghosts(Field& f) const {
+    apply_wall_ghosts(f);
+    fluid::exchange_periodic(f, slab_, comm_);
   }
   // out = alpha a + beta b (interior).
   static void combine(const Metrics& m, Field& out, const Field& a, double alpha, const Field& b, double beta) {
@@ -319,6 +346,8 @@ class VolumeAveraging {
   static void copy(const Metrics& m, const Field& a, Field& out) { combine(m, out, a, 1.0, a, 0.0); }
 
   equations::VolumeAveraged opt_{};
+  [[no_unique_address]] Comm comm_{};
+  ZSlab slab_{};
   Field eps_, ex_, ey_, ez_, deps_, div_, b_, r_, z_, d_, q_;
   std::vector<double> row_eps_, row_face_eps_;  // plane means of eps: the preconditioner's weights
   bool has_eps_ = false, weights_changed_ = true;
