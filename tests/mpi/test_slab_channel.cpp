@@ -26,6 +26,7 @@
 #include "lesdem/fluid/sgs/wale.hpp"
 #include "lesdem/fluid/time/low_storage_rk3.hpp"
 #include "lesdem/grid.hpp"
+#include "lesdem/io/channel_vtk.hpp"
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/parallel.hpp"
 
@@ -130,6 +131,8 @@ TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for b
   CHECK(comm.sum(differ) == 0);
   CHECK(resumed.time() == run.time());
   CHECK(resumed.steps() == run.steps());
+  // A flow split over ranks is not written to VTK as if it were the whole grid.
+  if (comm.size() > 1) CHECK_THROWS_AS(io::write_flow_vtr(path.string() + ".vtr", run), Error);
 }
 
 namespace {

@@ -6,8 +6,10 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "lesdem/core/error.hpp"
 #include "lesdem/io/vtk.hpp"
 
 namespace lesdem::io {
@@ -16,10 +18,15 @@ namespace lesdem::io {
 /// faces: cell arrays "velocity" (3 components, the mean of each cell's two faces), "p",
 /// "nu_t" (only when Flow::has_nu_t) and `extra` (one tuple per cell, x fastest). Written
 /// atomically; a wrongly sized extra array is refused with lesdem::Error, nothing written.
+/// A flow held in z-slabs over MPI ranks (fewer planes here than the grid's) is refused.
 template <class Flow>
 void write_flow_vtr(const std::filesystem::path& path, const Flow& flow, const std::vector<VtkArray>& extra = {}) {
   const auto& grid = flow.grid();
   const int nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
+  if constexpr (requires { flow.slab().nz; })
+    if (flow.slab().nz != nz)
+      throw Error("write_flow_vtr planes held by this rank", std::to_string(flow.slab().nz),
+                  std::to_string(nz) + " (the whole grid: a flow split over ranks is not written yet)");
   const auto sx = static_cast<std::size_t>(nx), sy = static_cast<std::size_t>(ny), sz = static_cast<std::size_t>(nz);
   const std::size_t cells = sx * sy * sz;
   std::vector<double> x(sx + 1), z(sz + 1), vel(3 * cells), p(cells), nu_t(Flow::has_nu_t ? cells : 0);
