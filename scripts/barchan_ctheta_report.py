@@ -64,10 +64,7 @@ def main(out_dir, runs):
                     fmt="os^v"[k % 4], ms=7, capsize=3, label="this model, paper-size pile, %s cells, first %.1f s of flow" % (grid, dur))
         for r in pts:
             ax.annotate(r["preset"], (r["theta_imposed"], r["celerity_mm_s"]), textcoords="offset points", xytext=(6, 4), fontsize=7)
-    # This model's earlier run of the same pile to 11.2 s (docs/barchan-experiments.md).
-    ax.plot([0.040], [1.43], "kD", ms=7, label="this model, the same pile, one run to 11.2 s (C over the run)")
-    # The paper's case 1: theta 0.040 and C ~ 5.6 mm/s (L ~ 45 mm over t_c ~ 8.1 s).
-    ax.plot([0.040], [5.6], "r*", ms=14, label="the paper's case 1 (implied)")
+    plot_lib.plot_celerity_references(ax)
     ax.set_yscale("log")
     ax.set_xlabel("Shields number of the flow imposed on the pile (spin-up u*)")
     ax.set_ylabel("celerity C (mm/s)")

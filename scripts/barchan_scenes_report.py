@@ -90,11 +90,7 @@ def main(runs, out_dir, name="scenes"):
         pts = [r for r in rows if r["scene"] == scene]
         ax.plot([r["theta_imposed"] for r in pts], [r["celerity"] for r in pts], "os"[k % 2], ms=6, alpha=0.8,
                 label="reduced pile, scene " + scene + " (each realisation)")
-    # The paper's case 1: theta 0.040 and C ~ 5.6 mm/s (L ~ 45 mm over t_c ~ 8.1 s), a 40,000-grain pile.
-    ax.plot([0.040], [5.6], "r*", ms=14, label="the paper's case 1 (implied, 40,000 grains)")
-    # This model's paper-size pile (40,000 grains, coarse grid, one run to 11.2 s:
-    # docs/barchan-experiments.md): the same size as the paper's dune, 4 x slower.
-    ax.plot([0.040], [1.43], "kD", ms=7, label="this model, paper-size pile (coarse grid, one run)")
+    plot_lib.plot_celerity_references(ax)
     ax.set_yscale("log")
     ax.set_xlabel("Shields number of the flow imposed on the pile (spin-up u*)")
     ax.set_ylabel("celerity C (mm/s)")

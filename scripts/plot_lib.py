@@ -266,6 +266,14 @@ def plot_trajectories(csv_path, out_png, ids=None, centre=(0.0, 0.0), radius=1.0
     return True
 
 
+def plot_celerity_references(ax):
+    """The two reference points of every celerity-against-Shields figure: this model's
+    paper-size pile run to 11.2 s on the coarse grid (docs/barchan-experiments.md) and the
+    paper's case 1, whose C ~ 5.6 mm/s is implied by L ~ 45 mm over t_c ~ 8.1 s."""
+    ax.plot([0.040], [1.43], "kD", ms=7, label="this model, paper-size pile (coarse grid, one run)")
+    ax.plot([0.040], [5.6], "r*", ms=14, label="the paper's case 1 (implied, 40,000 grains)")
+
+
 def _selftest(out_dir, exported=None):
     """Plots synthetic data (and, if given, the files exported by the C++ test) and checks
     the .vti reader against the values the C++ side recorded in expected.json."""

@@ -30,6 +30,8 @@
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/parallel.hpp"
 
+#include "mpi/slab_compare.hpp"
+
 using namespace lesdem;
 using namespace lesdem::fluid;
 using Geo = grid::ChannelGrid<grid::GeometricStretching>;
@@ -38,21 +40,8 @@ namespace {
 template <class Sgs, class Time, class Comm>
 using Flow = ChannelFlow<Geo, Sgs, forcing::ConstantFlowRate, Time, poisson::DefaultFft, equations::Incompressible, Comm>;
 
-double max_abs(const Field& f) {
-  double m = 0.0;
-  for (int k = 0; k < f.nz(); ++k)
-    for (int j = 0; j < f.ny(); ++j)
-      for (int i = 0; i < f.nx(); ++i) m = std::max(m, std::abs(f(i, j, k)));
-  return m;
-}
-// max over the ranks of |slab - whole's planes| / max |whole| (interior values).
-double relative_difference(const parallel::Mpi& comm, const Field& part, const ZSlab& s, const Field& whole) {
-  double d = 0.0;
-  for (int k = 0; k < s.nz; ++k)
-    for (int j = 0; j < part.ny(); ++j)
-      for (int i = 0; i < part.nx(); ++i) d = std::max(d, std::abs(part(i, j, k) - whole(i, j, s.k_begin + k)));
-  return comm.max(d) / max_abs(whole);
-}
+using lesdem::testing::max_abs;
+using lesdem::testing::relative_difference;
 double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
 template <class Sgs, class Time>

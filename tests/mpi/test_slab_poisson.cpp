@@ -21,6 +21,7 @@
 #include "lesdem/parallel.hpp"
 
 #include "common/reference_laplacian.hpp"
+#include "mpi/slab_compare.hpp"
 
 using namespace lesdem;
 using namespace lesdem::fluid;
@@ -71,21 +72,8 @@ Field gather(const parallel::Mpi& comm, const Field& part, const ZSlab& s) {
   comm.sum_in_place(whole.span());
   return whole;
 }
-double max_abs(const Field& f) {
-  double m = 0.0;
-  for (int k = 0; k < f.nz(); ++k)
-    for (int j = 0; j < f.ny(); ++j)
-      for (int i = 0; i < f.nx(); ++i) m = std::max(m, std::abs(f(i, j, k)));
-  return m;
-}
-// max over the ranks of |slab - whole's planes| / max |whole|.
-double relative_difference(const parallel::Mpi& comm, const Field& part, const ZSlab& s, const Field& whole) {
-  double d = 0.0;
-  for (int k = 0; k < s.nz; ++k)
-    for (int j = 0; j < part.ny(); ++j)
-      for (int i = 0; i < part.nx(); ++i) d = std::max(d, std::abs(part(i, j, k) - whole(i, j, s.k_begin + k)));
-  return comm.max(d) / max_abs(whole);
-}
+using lesdem::testing::max_abs;
+using lesdem::testing::relative_difference;
 // Whether every ghost of a slab field still holds `ghost` (summed over the ranks).
 std::int64_t ghosts_changed(const parallel::Mpi& comm, const Field& f, double ghost) {
   std::int64_t changed = 0;

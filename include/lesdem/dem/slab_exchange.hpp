@@ -50,9 +50,8 @@ inline GrainSlab grain_slab(int nz_total, double lz, int ranks, int rank) {
   if (!(lz > 0.0) || !std::isfinite(lz)) throw Error("grain_slab lz", std::to_string(lz), "> 0, finite (m)");
   const fluid::ZSlab s = fluid::z_slab(nz_total, ranks, rank);
   const double dz = lz / nz_total;
-  const int block = (nz_total + ranks - 1) / ranks, holders = (nz_total + block - 1) / block;
   GrainSlab g;
-  g.rank = rank, g.holders = holders, g.lz = lz, g.ranks = ranks, g.nz_total = nz_total;
+  g.rank = rank, g.holders = fluid::slab_holders(nz_total, ranks), g.lz = lz, g.ranks = ranks, g.nz_total = nz_total;
   g.z_lo = s.k_begin * dz;
   g.z_hi = s.k_end() == nz_total ? lz : s.k_end() * dz;
   if (s.nz == 0) g.z_lo = g.z_hi = lz;  // owns nothing
@@ -176,14 +175,13 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
   std::vector<double> down, up;
   std::vector<std::size_t> kept;
   kept.reserve(p.size());
+  const double mid = 0.5 * (s.z_lo + s.z_hi);  // which face a grain crossed: its periodic offset from here
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double z = x[3 * i + 2];
     if (s.owns(z)) {
       kept.push_back(i);
       continue;
     }
-    // Which face it crossed: the periodic offset from the slab's middle.
-    const double mid = 0.5 * (s.z_lo + s.z_hi);
     double off = z - mid;
     off -= s.lz * std::floor(off / s.lz + 0.5);
     const bool to_prev = off < 0.0;

@@ -659,10 +659,7 @@ class ChannelFlow {
     else return poisson_type(g);
   }
   // Wall ghosts, then the periodic images (over the slabs with MPI).
-  void update_ghosts(Field& f) const {
-    apply_wall_ghosts(f);
-    fluid::exchange_periodic(f, slab_, comm_);
-  }
+  void update_ghosts(Field& f) const { fluid::update_ghosts(f, slab_, comm_); }
 
   std::ptrdiff_t work() const { return static_cast<std::ptrdiff_t>(m_.nx) * m_.ny * m_.nz; }
   static double max2(double a, double b) { return a < b ? b : a; }

@@ -9,18 +9,23 @@
 
 namespace lesdem::fluid {
 
-/// Copies periodic images into the x and z ghost layers (all j, ghost rows included).
-inline void exchange_periodic(Field& f) {
+/// Copies the periodic images into the x ghost layers (all j and k of f, ghost rows included).
+inline void exchange_periodic_x(Field& f) {
   const int nx = f.nx(), ny = f.ny(), nz = f.nz();
-  const std::ptrdiff_t work = static_cast<std::ptrdiff_t>(nx) * ny * nz;
-  detail::loop("lesdem::fluid::halo_x", nz, work, [&](std::ptrdiff_t kk) {
+  detail::loop("lesdem::fluid::halo_x", nz, static_cast<std::ptrdiff_t>(nx) * ny * nz, [&](std::ptrdiff_t kk) {
     const int k = static_cast<int>(kk);
     for (int j = -1; j <= ny; ++j) {
       f(-1, j, k) = f(nx - 1, j, k);
       f(nx, j, k) = f(0, j, k);
     }
   });
-  detail::loop("lesdem::fluid::halo_z", ny + 2, work, [&](std::ptrdiff_t jj) {
+}
+
+/// Copies periodic images into the x and z ghost layers (all j, ghost rows included).
+inline void exchange_periodic(Field& f) {
+  const int nx = f.nx(), ny = f.ny(), nz = f.nz();
+  exchange_periodic_x(f);
+  detail::loop("lesdem::fluid::halo_z", ny + 2, static_cast<std::ptrdiff_t>(nx) * ny * nz, [&](std::ptrdiff_t jj) {
     const int j = static_cast<int>(jj) - 1;
     for (int i = -1; i <= nx; ++i) {
       f(i, j, -1) = f(i, j, nz - 1);

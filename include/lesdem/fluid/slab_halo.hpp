@@ -16,12 +16,6 @@
 
 namespace lesdem::fluid {
 
-/// Ranks of `ranks` that hold planes of nz_total in z_slab's blocks: ranks 0 .. holders-1.
-inline int slab_holders(int nz_total, int ranks) {
-  const int block = (nz_total + ranks - 1) / ranks;
-  return (nz_total + block - 1) / block;
-}
-
 /// Fills the x and z periodic ghost layers of f, this rank's slab of a field split over the
 /// ranks of comm as z_slab(slab.nz_total, comm) splits it (throws lesdem::Error naming the
 /// mismatch otherwise). Every rank of comm must call it. A rank holding no plane only takes
@@ -46,20 +40,22 @@ void exchange_periodic(Field& f, const ZSlab& slab, const Comm& comm) {
     return;
   }
   if (slab.nz == 0) return;  // not in the ring
-  const int nx = f.nx(), ny = f.ny(), nz = f.nz();
-  detail::loop("lesdem::fluid::halo_x", nz, static_cast<std::ptrdiff_t>(nx) * ny * nz, [&](std::ptrdiff_t kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = -1; j <= ny; ++j) {
-      f(-1, j, k) = f(nx - 1, j, k);
-      f(nx, j, k) = f(0, j, k);
-    }
-  });
+  exchange_periodic_x(f);
+  const int nz = f.nz();
   const int rank = comm.rank(), prev = (rank + holders - 1) % holders, next = (rank + 1) % holders;
   const auto plane = static_cast<std::size_t>(f.stride_k());
   auto at = [&](int k) { return std::span<double>(f.data() + f.index(-1, -1, k), plane); };
   // The first plane goes to the previous slab's upper ghost, the last to the next one's lower.
   comm.sendrecv(at(0), prev, at(nz), next, 0);
   comm.sendrecv(at(nz - 1), next, at(-1), prev, 1);
+}
+
+/// update_ghosts for a slab: the wall ghosts, then the periodic images over the slabs (every
+/// rank of comm calls it; with parallel::Serial it is update_ghosts(f)).
+template <class Comm>
+void update_ghosts(Field& f, const ZSlab& slab, const Comm& comm) {
+  apply_wall_ghosts(f);
+  exchange_periodic(f, slab, comm);
 }
 
 }  // namespace lesdem::fluid

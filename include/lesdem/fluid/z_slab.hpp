@@ -34,6 +34,12 @@ inline ZSlab z_slab(int nz_total, int ranks, int rank) {
   return ZSlab{nz_total, begin, std::min(block, nz_total - begin)};
 }
 
+/// Ranks of `ranks` that hold planes of nz_total in z_slab's blocks: ranks 0 .. holders-1.
+inline int slab_holders(int nz_total, int ranks) {
+  const int block = (nz_total + ranks - 1) / ranks;
+  return (nz_total + block - 1) / block;
+}
+
 /// The slab this rank of `comm` holds (the whole grid for parallel::Serial).
 /// \tparam Comm a parallel::Communicator
 template <class Comm>

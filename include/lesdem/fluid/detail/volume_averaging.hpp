@@ -53,8 +53,6 @@ class VolumeAveraging {
   }
 
   const equations::VolumeAveraged& options() const { return opt_; }
-  const Comm& comm() const { return comm_; }  ///< the communicator
-  const ZSlab& slab() const { return slab_; }  ///< this rank's planes
   const Field& eps() const { return eps_; }  ///< eps at cell centres, ghosts valid
   /// eps on the faces of one staggering (the arithmetic mean of the two cells; 0 on walls).
   const Field& face_eps(Staggering s) const {
@@ -237,7 +235,8 @@ class VolumeAveraging {
     fluid::exchange_periodic(ez_, slab_, comm_);
     // plane means for the preconditioner (walls: 1, they carry no flux either way); each
     // rank's plane sums added over the ranks (rank order: the same weights on every rank)
-    std::vector<double> sums(2 * (static_cast<std::size_t>(m.ny) + 1), 0.0);  // eps rows, then y-face rows
+    std::vector<double>& sums = plane_sums_;  // eps rows, then y-face rows
+    sums.assign(2 * (static_cast<std::size_t>(m.ny) + 1), 0.0);
     for (int j = 0; j <= m.ny; ++j) {
       double se = 0.0, sf = 0.0;
       for (int k = 0; k < m.nz; ++k)
@@ -321,10 +320,7 @@ class VolumeAveraging {
     return comm_.sum(s) / (static_cast<double>(m.nx) * slab_.nz_total);
   }
   // Wall ghosts, then the periodic images (over the slabs with MPI).
-  void update_ghosts(Field& f) const {
-    apply_wall_ghosts(f);
-    fluid::exchange_periodic(f, slab_, comm_);
-  }
+  void update_ghosts(Field& f) const { fluid::update_ghosts(f, slab_, comm_); }
   // out = alpha a + beta b (interior).
   static void combine(const Metrics& m, Field& out, const Field& a, double alpha, const Field& b, double beta) {
     const double* A = a.data(); const double* B = b.data();
@@ -350,6 +346,7 @@ class VolumeAveraging {
   ZSlab slab_{};
   Field eps_, ex_, ey_, ez_, deps_, div_, b_, r_, z_, d_, q_;
   std::vector<double> row_eps_, row_face_eps_;  // plane means of eps: the preconditioner's weights
+  std::vector<double> plane_sums_;  // faces() scratch: the rank's plane sums before the reduction
   bool has_eps_ = false, weights_changed_ = true;
   int iterations_ = 0;
 };
