@@ -124,6 +124,11 @@ if(LESDEM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# The timings over MPI ranks are plain programs (no Google Benchmark): built with MPI.
+if(LESDEM_WITH_MPI)
+  add_subdirectory(bench/mpi)
+endif()
+
 if(LESDEM_FUZZ)
   add_subdirectory(bench/fuzz)
 endif()

@@ -16,5 +16,6 @@
 #include "lesdem/dem/rolling/none.hpp"
 #include "lesdem/dem/rotation.hpp"
 #include "lesdem/dem/slab_exchange.hpp"
+#include "lesdem/dem/slab_histories.hpp"
 #include "lesdem/dem/system.hpp"
 #include "lesdem/dem/time_step.hpp"

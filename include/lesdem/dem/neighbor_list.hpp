@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,12 @@ class NeighborList {
 
   /// Builds the list. x: 3n positions (inside [lo, hi) on periodic axes), r: n radii.
   /// Throws lesdem::Error if a periodic length is shorter than 3 cut-offs. parallel = false
-  /// builds on the calling thread only (same result).
-  void build(const double* x, const double* r, std::size_t n, const Domain& dom, double skin, bool parallel = true) {
+  /// builds on the calling thread only (same result). rows < n: only grains [0, rows) get
+  /// rows (their pairs with every j > i, the grains from rows up included); the others' rows
+  /// are empty (a rank's ghost grains: pairs of two ghosts are another rank's).
+  void build(const double* x, const double* r, std::size_t n, const Domain& dom, double skin, bool parallel = true,
+             std::size_t rows = std::numeric_limits<std::size_t>::max()) {
+    rows = std::min(rows, n);
     double rmax = 0.0;
     for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, r[i]);
     const double cut = 2.0 * rmax + skin;
@@ -64,7 +69,7 @@ class NeighborList {
     if (static_cast<int>(parts_.size()) < nt) parts_.resize(static_cast<std::size_t>(nt));
     count_.assign(n, 0);
     std::uint32_t* count = count_.data();
-    auto rows = [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
+    auto build_rows = [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
       auto& vn = parts_[static_cast<std::size_t>(t)].nbr;
       auto& vi = parts_[static_cast<std::size_t>(t)].image;
       vn.clear(), vi.clear();
@@ -122,9 +127,9 @@ class NeighborList {
       }
     };
     if (nt > 1)
-      parallel_blocks("lesdem::dem::neighbor_build", 0, static_cast<std::ptrdiff_t>(n), rows);
+      parallel_blocks("lesdem::dem::neighbor_build", 0, static_cast<std::ptrdiff_t>(rows), build_rows);
     else
-      rows(0, 0, static_cast<std::ptrdiff_t>(n));
+      build_rows(0, 0, static_cast<std::ptrdiff_t>(rows));
     offsets_.assign(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + count[i];
     nbr_.resize(offsets_[n]);

@@ -61,8 +61,33 @@ class Particles {
     return n_++;
   }
 
+  /// Appends one grain with every field zero, its global id included, without taking an id
+  /// from the counter: a copy of a grain numbered elsewhere (another rank's), whose caller
+  /// sets its GlobalId.
+  std::size_t add_copy() {
+    (std::get<detail::Column<Fields>>(cols_).data.resize((n_ + 1) * Fields::components), ...);
+    return n_++;
+  }
+  /// Takes the next global id without storing a grain: a grain that another rank of a
+  /// decomposition stores, so that every rank numbers the grains of a scene alike.
+  std::uint64_t skip_global_id() { return next_id_++; }
+
   /// The global id that the next add() will assign.
   std::uint64_t next_global_id() const { return next_id_; }
+
+  /// Appends copies of every grain of `other` (global ids kept, this store's id counter
+  /// untouched): another rank's grains stored here as ghosts.
+  void append(const Particles& other) {
+    (append_column<Fields>(other), ...);
+    n_ += other.n_;
+  }
+
+  /// Keeps the first n grains (n <= size()), in their order: drops the rest.
+  void truncate(std::size_t n) {
+    if (n > n_) throw Error("dem::Particles::truncate n", std::to_string(n), "<= size() (" + std::to_string(n_) + ")");
+    (std::get<detail::Column<Fields>>(cols_).data.resize(n * Fields::components), ...);
+    n_ = n;
+  }
 
   /// Element access: an Eigen::Map<Vec3> for vector fields, a reference for scalars.
   template <class F>
@@ -163,6 +188,13 @@ class Particles {
   typename F::value_type* column_data() { return std::get<detail::Column<F>>(cols_).data.data(); }
   template <class F>
   const typename F::value_type* column_data() const { return std::get<detail::Column<F>>(cols_).data.data(); }
+
+  template <class F>
+  void append_column(const Particles& other) {
+    auto& v = std::get<detail::Column<F>>(cols_).data;
+    const auto& o = std::get<detail::Column<F>>(other.cols_).data;
+    v.insert(v.end(), o.begin(), o.end());
+  }
 
   template <class F>
   void permute_column(std::span<const std::size_t> new_to_old) {

@@ -66,6 +66,28 @@ GrainSlab grain_slab(int nz_total, double lz, const Comm& comm) {
   return grain_slab(nz_total, lz, comm.size(), comm.rank());
 }
 
+/// Which slab a centre z in [0, lz) lies in, seen from slab s: 0 its own, -1 the previous
+/// (periodic offset from the slab's middle below zero), +1 the next.
+inline int side_of(const GrainSlab& s, double z) {
+  if (s.owns(z)) return 0;
+  double off = z - 0.5 * (s.z_lo + s.z_hi);
+  off -= s.lz * std::floor(off / s.lz + 0.5);
+  return off < 0.0 ? -1 : 1;
+}
+
+/// Wraps a centre's z into [0, lz) as migrate does.
+inline double wrapped_z(double z, double lz) {
+  if (z < 0.0 || z >= lz) z -= lz * std::floor(z / lz);
+  return z >= lz ? 0.0 : z;
+}
+
+/// Per-grain values that travel with the grains through migrate: `width` doubles per grain,
+/// in storage order (a System's wall histories).
+struct GrainRows {
+  std::vector<double>* values = nullptr;  ///< width x grains values, permuted with the grains
+  std::size_t width = 0;                  ///< values per grain
+};
+
 /// What one migration moved.
 struct MigrationCount {
   std::size_t sent_down = 0;      ///< grains sent to the previous slab
@@ -115,15 +137,21 @@ void pack_grain(const Particles<Fields...>& p, std::size_t i, std::vector<double
   (pack_field<Fields>(p, i, out), ...);
   if (z_shift != 0.0) out[first + position_offset<Fields...>() + 2] += z_shift;
 }
-// Appends the grains of a packed buffer (their global ids kept).
+// Appends the grains of a packed buffer (their global ids kept, the store's id counter
+// untouched), each followed by `width` values appended to *rows when rows is set.
 template <class... Fields>
-void unpack_grains(Particles<Fields...>& p, std::span<const double> in) {
-  constexpr std::size_t each = packed_size<Fields...>();
+std::size_t unpack_grains(Particles<Fields...>& p, std::span<const double> in, std::vector<double>* rows = nullptr,
+                          std::size_t width = 0) {
+  const std::size_t each = packed_size<Fields...>() + width;
   const double* q = in.data();
-  for (std::size_t g = 0; g < in.size() / each; ++g) {
-    const std::size_t i = p.add();
+  const std::size_t count = in.size() / each;
+  for (std::size_t g = 0; g < count; ++g) {
+    const std::size_t i = p.add_copy();
     (unpack_field<Fields>(p, i, q), ...);
+    if (rows) rows->insert(rows->end(), q, q + width);
+    q += width;
   }
+  return count;
 }
 // Sends `down` to the previous slab and `up` to the next, receives what they send here:
 // counts first (the payload sizes), then the payloads. Returns (from previous, from next).
@@ -149,7 +177,7 @@ std::pair<std::vector<double>, std::vector<double>> swap_with_neighbours(const G
 /// rebuild, when no grain has moved more than half the skin) or a rank that holds no slab
 /// holds grains.
 template <class Comm, class... Fields>
-MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& comm) {
+MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& comm, GrainRows rows = {}) {
   static_assert(parallel::Communicator<Comm>, "lesdem::dem::migrate(grains, slab, comm): Comm must model parallel::Communicator");
   MigrationCount count;
   // A fault found on one rank stops every rank (the others would wait in the exchange).
@@ -164,27 +192,24 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
     stop_if_any();
     return count;
   }
+  if (rows.values && rows.values->size() != rows.width * p.size())
+    throw Error("dem::migrate rows", std::to_string(rows.values->size()) + " values",
+                std::to_string(rows.width) + " per grain (" + std::to_string(rows.width * p.size()) + ")");
   double* x = p.template data<field::Position>();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    double& z = x[3 * i + 2];
-    if (z < 0.0 || z >= s.lz) z -= s.lz * std::floor(z / s.lz);
-    if (z >= s.lz) z = 0.0;
-  }
+  for (std::size_t i = 0; i < p.size(); ++i) x[3 * i + 2] = wrapped_z(x[3 * i + 2], s.lz);
   if (s.holders == 1) return stop_if_any(), count;
   const GrainSlab below = s.of(s.prev()), above = s.of(s.next());
   std::vector<double> down, up;
   std::vector<std::size_t> kept;
   kept.reserve(p.size());
-  const double mid = 0.5 * (s.z_lo + s.z_hi);  // which face a grain crossed: its periodic offset from here
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double z = x[3 * i + 2];
-    if (s.owns(z)) {
+    const int side = side_of(s, z);  // which face a grain crossed: its periodic offset from here
+    if (side == 0) {
       kept.push_back(i);
       continue;
     }
-    double off = z - mid;
-    off -= s.lz * std::floor(off / s.lz + 0.5);
-    const bool to_prev = off < 0.0;
+    const bool to_prev = side < 0;
     const GrainSlab& target = to_prev ? below : above;
     if (!target.owns(z) && fault.empty()) {
       fault = "dem::migrate grain " + std::to_string(p.template get<field::GlobalId>(i)) + " at z (rank " + std::to_string(s.rank) + ")";
@@ -192,29 +217,52 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
       accepted = "inside the slab [" + std::to_string(s.z_lo) + ", " + std::to_string(s.z_hi) +
                  ") or a neighbouring one (it moved more than a slab between migrations)";
     }
-    detail::pack_grain(p, i, to_prev ? down : up, 0.0);
+    std::vector<double>& out = to_prev ? down : up;
+    detail::pack_grain(p, i, out, 0.0);
+    if (rows.values) out.insert(out.end(), rows.values->begin() + static_cast<std::ptrdiff_t>(rows.width * i),
+                                rows.values->begin() + static_cast<std::ptrdiff_t>(rows.width * (i + 1)));
     ++(to_prev ? count.sent_down : count.sent_up);
   }
   stop_if_any();
   auto [from_prev, from_next] = detail::swap_with_neighbours(s, comm, down, up, 100);
   p.permute(kept);
-  detail::unpack_grains(p, from_prev);
-  detail::unpack_grains(p, from_next);
-  constexpr std::size_t each = detail::packed_size<Fields...>();
-  count.received = (from_prev.size() + from_next.size()) / each;
+  if (rows.values) {
+    std::vector<double> kept_rows;
+    kept_rows.reserve(rows.width * kept.size());
+    for (std::size_t i : kept)
+      kept_rows.insert(kept_rows.end(), rows.values->begin() + static_cast<std::ptrdiff_t>(rows.width * i),
+                       rows.values->begin() + static_cast<std::ptrdiff_t>(rows.width * (i + 1)));
+    rows.values->swap(kept_rows);
+  }
+  count.received = detail::unpack_grains(p, from_prev, rows.values, rows.width);
+  count.received += detail::unpack_grains(p, from_next, rows.values, rows.width);
   return count;
 }
+
+/// Which grains a rank sends as ghosts to each neighbouring slab, with the z shift across the
+/// wrap, and how many it received: kept from one neighbour rebuild to the next, so that a
+/// step refreshes the ghosts' moving fields (update_ghosts) without choosing them anew.
+struct GhostPlan {
+  std::vector<std::size_t> down;  ///< grains sent to the previous slab, in storage order
+  std::vector<std::size_t> up;    ///< grains sent to the next slab, in storage order
+  double shift_down = 0.0;        ///< z shift of the grains sent down (lz from the first slab), m
+  double shift_up = 0.0;          ///< z shift of the grains sent up (-lz from the last slab), m
+  std::size_t from_prev = 0;      ///< ghosts received from the previous slab (stored first)
+  std::size_t from_next = 0;      ///< ghosts received from the next slab (stored after them)
+  std::size_t ghosts() const { return from_prev + from_next; }  ///< ghosts received
+};
 
 /// Fills `ghosts` (cleared first) with copies of the neighbouring slabs' grains whose centres
 /// lie within `width` (m: the contact cut-off plus the skin) of this slab's faces: those of
 /// the previous slab first, then the next's, each in its owner's order, their z shifted by
 /// -lz or +lz across the periodic wrap so that they lie next to this slab (below z_lo or from
-/// z_hi up). Collective over the ranks of comm. One holder: no ghosts (the neighbour list's
-/// periodic images pair a grain with itself across the wrap). Throws lesdem::Error when a slab
-/// is thinner than `width` (ghosts would come from beyond the neighbours).
+/// z_hi up). Returns the plan update_ghosts follows. Collective over the ranks of comm. One
+/// holder: no ghosts (the neighbour list's periodic images pair a grain with itself across
+/// the wrap). Throws lesdem::Error when a slab is thinner than `width` (ghosts would come
+/// from beyond the neighbours).
 template <class Comm, class... Fields>
-void exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, double width, const Comm& comm,
-                     Particles<Fields...>& ghosts) {
+GhostPlan exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, double width, const Comm& comm,
+                          Particles<Fields...>& ghosts) {
   static_assert(parallel::Communicator<Comm>, "lesdem::dem::exchange_ghosts(...): Comm must model parallel::Communicator");
   // Checked alike on every rank (the same decomposition): none is left waiting.
   if (!(width >= 0.0) || !std::isfinite(width)) throw Error("dem::exchange_ghosts width", std::to_string(width), ">= 0, finite (m)");
@@ -225,21 +273,69 @@ void exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, double w
                   "<= the thinnest slab (" + std::to_string(o.z_hi - o.z_lo) + " m on rank " + std::to_string(r) + "): fewer ranks or a thinner halo");
   }
   if (&ghosts == &p) throw Error("dem::exchange_ghosts ghosts", "the grains themselves", "a store of its own");
-  ghosts.permute(std::span<const std::size_t>());
-  if (!s.holds() || s.holders == 1) return;
+  ghosts.truncate(0);
+  GhostPlan plan;
+  if (!s.holds() || s.holders == 1) return plan;
   const double* x = p.template data<field::Position>();
-  std::vector<double> down, up;
   // Sent down: the grains near the lower face (the previous slab's upper ghosts), shifted up
   // by lz when the previous slab is the last one (the wrap); sent up likewise.
-  const double shift_down = s.rank == 0 ? s.lz : 0.0, shift_up = s.rank == s.holders - 1 ? -s.lz : 0.0;
+  plan.shift_down = s.rank == 0 ? s.lz : 0.0, plan.shift_up = s.rank == s.holders - 1 ? -s.lz : 0.0;
+  std::vector<double> down, up;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double z = x[3 * i + 2];
-    if (z < s.z_lo + width) detail::pack_grain(p, i, down, shift_down);
-    if (z >= s.z_hi - width) detail::pack_grain(p, i, up, shift_up);
+    if (z < s.z_lo + width) detail::pack_grain(p, i, down, plan.shift_down), plan.down.push_back(i);
+    if (z >= s.z_hi - width) detail::pack_grain(p, i, up, plan.shift_up), plan.up.push_back(i);
   }
   auto [from_prev, from_next] = detail::swap_with_neighbours(s, comm, down, up, 200);
-  detail::unpack_grains(ghosts, from_prev);
-  detail::unpack_grains(ghosts, from_next);
+  plan.from_prev = detail::unpack_grains(ghosts, from_prev);
+  plan.from_next = detail::unpack_grains(ghosts, from_next);
+  return plan;
+}
+
+/// Refreshes the moving fields (position, velocity and, where stored, angular velocity) of
+/// the ghosts that `plan`'s exchange stored at [first_ghost, first_ghost + plan.ghosts()) of
+/// p, from their owners' grains [0, first_ghost) of the same plan. Collective.
+template <class Comm, class... Fields>
+void update_ghosts(Particles<Fields...>& p, std::size_t first_ghost, const GhostPlan& plan, const GrainSlab& s, const Comm& comm) {
+  static_assert(parallel::Communicator<Comm>, "lesdem::dem::update_ghosts(...): Comm must model parallel::Communicator");
+  if (!s.holds() || s.holders == 1) return;
+  if (first_ghost + plan.ghosts() != p.size())
+    throw Error("dem::update_ghosts grains", std::to_string(p.size()), std::to_string(first_ghost + plan.ghosts()) + " (the owned grains and the plan's ghosts)");
+  constexpr bool spin = Particles<Fields...>::template has<field::Omega>;
+  constexpr std::size_t each = spin ? 9 : 6;
+  auto pack = [&](const std::vector<std::size_t>& sent, double shift) {
+    std::vector<double> out;
+    out.reserve(each * sent.size());
+    const double* x = p.template data<field::Position>();
+    const double* v = p.template data<field::Velocity>();
+    for (std::size_t i : sent) {
+      out.insert(out.end(), {x[3 * i], x[3 * i + 1], x[3 * i + 2] + shift, v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+      if constexpr (spin) {
+        const double* w = p.template data<field::Omega>();
+        out.insert(out.end(), {w[3 * i], w[3 * i + 1], w[3 * i + 2]});
+      }
+    }
+    return out;
+  };
+  auto [from_prev, from_next] = detail::swap_with_neighbours(s, comm, pack(plan.down, plan.shift_down), pack(plan.up, plan.shift_up), 300);
+  if (from_prev.size() != each * plan.from_prev || from_next.size() != each * plan.from_next)
+    throw Error("dem::update_ghosts values received", std::to_string(from_prev.size() + from_next.size()),
+                std::to_string(each * plan.ghosts()) + " (the plan's ghosts: a neighbour rebuilt without this rank)");
+  auto unpack = [&](const std::vector<double>& in, std::size_t first) {
+    double* x = p.template data<field::Position>();
+    double* v = p.template data<field::Velocity>();
+    for (std::size_t g = 0; g < in.size() / each; ++g) {
+      const std::size_t i = first + g;
+      const double* q = in.data() + each * g;
+      for (int d = 0; d < 3; ++d) x[3 * i + d] = q[d], v[3 * i + d] = q[3 + d];
+      if constexpr (spin) {
+        double* w = p.template data<field::Omega>();
+        for (int d = 0; d < 3; ++d) w[3 * i + d] = q[6 + d];
+      }
+    }
+  };
+  unpack(from_prev, first_ghost);
+  unpack(from_next, first_ghost + plan.from_prev);
 }
 
 }  // namespace lesdem::dem

@@ -7,6 +7,15 @@
 // history carry across rebuilds (history_carry.hpp), removals and re-sorts (reorder.hpp),
 // the kick and drift (velocity_verlet.hpp), all on one pair geometry
 // (detail/pair_geometry.hpp).
+//
+// Over MPI (a parallel::Mpi Comm with more than one rank) the periodic span is split into z
+// slabs, the fluid's (slab_exchange.hpp): each rank owns the grains whose centres lie in its
+// slab and stores copies of its neighbours' grains within a cut-off and a skin of its faces
+// after them (ghosts). Its list holds every pair with a grain it owns; a pair with a ghost is
+// evaluated on both ranks, each keeping the force on its own grain (no forces sent back).
+// Rebuilds are global decisions; at each the grains migrate with their wall histories and
+// their contacts' histories (slab_histories.hpp), and the ghosts are chosen anew; between
+// rebuilds every step refreshes the ghosts' positions and velocities.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -16,6 +25,7 @@
 #include <numbers>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -41,10 +51,13 @@
 #include "lesdem/dem/rolling/none.hpp"
 #include "lesdem/dem/rolling/rolling_resistance.hpp"
 #include "lesdem/dem/rotation.hpp"
+#include "lesdem/dem/slab_exchange.hpp"
+#include "lesdem/dem/slab_histories.hpp"
 #include "lesdem/dem/sleeping.hpp"
 #include "lesdem/dem/system_config.hpp"
 #include "lesdem/dem/velocity_verlet.hpp"
 #include "lesdem/dem/wall_contacts.hpp"
+#include "lesdem/parallel/serial.hpp"
 
 namespace lesdem::dem {
 
@@ -52,14 +65,18 @@ namespace lesdem::dem {
 /// \tparam Contact  a ContactLaw (contact/hertz_mindlin.hpp, contact/linear_spring_dashpot.hpp)
 /// \tparam Rolling  a RollingResistance (rolling::None default, rolling::ConstantTorque)
 /// \tparam Rotation rotation::Free (default: grains have angular velocity) or rotation::None
-/// Storage indices change when grains are removed or re-sorted (end of a step): then
-/// reordered() is true and permutation()[k] is the index grain k had before the step.
-template <class Contact, class Rolling = rolling::None, class Rotation = rotation::Free>
+/// \tparam Comm     parallel::Serial (default: one process) or parallel::Mpi (z slabs, see above)
+/// Storage indices change when grains are removed or re-sorted (end of a step) and, over
+/// several ranks, at every neighbour rebuild (migration): then reordered() is true and
+/// permutation()[k] is the index grain k had before the step (OldIndex::none: it arrived from
+/// another rank).
+template <class Contact, class Rolling = rolling::None, class Rotation = rotation::Free, class Comm = parallel::Serial>
 class System {
   static_assert(ContactLaw<Contact>, "lesdem::dem::System<Contact, ...>: Contact must model ContactLaw (see dem/contact/contact_law.hpp)");
   static_assert(RollingResistance<Rolling>, "lesdem::dem::System<..., Rolling, ...>: Rolling must model RollingResistance (see dem/rolling/rolling_resistance.hpp)");
   static_assert(RotationPolicy<Rotation>, "lesdem::dem::System<..., Rotation>: Rotation must be rotation::Free or rotation::None");
   static_assert(!Rolling::enabled || Rotation::enabled, "lesdem::dem::System: rolling resistance needs rotation::Free");
+  static_assert(parallel::Communicator<Comm>, "lesdem::dem::System<..., Comm>: Comm must model parallel::Communicator (parallel::Serial or parallel::Mpi)");
 
  public:
   using contact_type = Contact;    ///< the contact law
@@ -72,13 +89,20 @@ class System {
   static constexpr bool has_history = !std::is_empty_v<history_type>;
   /// The grains' SoA storage (omega, torque and inertia only with rotation).
   using particles_type = typename detail::grain_store<has_rotation>::type;
+  using comm_type = Comm;  ///< the communicator policy
+  /// What add_grain returns for a grain another rank owns.
+  static constexpr std::size_t not_stored = std::numeric_limits<std::size_t>::max();
 
   /// A scene with no grains yet. Throws lesdem::Error on an invalid law, rolling policy or
   /// configuration (each parameter named with its accepted range).
   /// \param law contact law (validated here)  \param cfg domain, walls, outflow, gravity, ...
   /// \param rolling rolling-resistance policy (validated here)
-  explicit System(Contact law = {}, SystemConfig cfg = {}, Rolling rolling = {})
-      : law_(law.validated()), rolling_(rolling.validated()), cfg_(std::move(cfg)) {
+  /// \param comm the ranks (more than one: the span is split in z slabs; z must be periodic
+  ///   from 0, and sleeping is not available)
+  /// \param slab_planes planes the span is split by, as the fluid's are (z_slab.hpp); 0: one
+  ///   per rank, equal slabs
+  explicit System(Contact law = {}, SystemConfig cfg = {}, Rolling rolling = {}, Comm comm = {}, int slab_planes = 0)
+      : law_(law.validated()), rolling_(rolling.validated()), cfg_(std::move(cfg)), comm_(comm) {
     cfg_.domain.validate();
     for (auto& w : cfg_.walls) w = w.validated();
     if (cfg_.outflow.enabled) {
@@ -93,11 +117,19 @@ class System {
     require_in_range("dem.dt_safety", cfg_.dt_safety, 0.0, 1.0, {false, true});
     cfg_.sleep = cfg_.sleep.validated();
     sleep_.configure(cfg_.sleep, 0);
+    if (comm_.size() > 1) configure_slabs(slab_planes);
   }
 
   particles_type& particles() { return p_; }              ///< the grains (storage order)
   const particles_type& particles() const { return p_; }  ///< the grains (storage order)
-  std::size_t size() const { return p_.size(); }          ///< number of grains
+  /// Grains stored (over several ranks: owned by this rank; the ghosts are stored after them
+  /// in particles(), at [size(), particles().size())).
+  std::size_t size() const { return owned(); }
+  const comm_type& comm() const { return comm_; }  ///< the ranks
+  /// The z slab whose grains this rank owns (the whole span on one rank).
+  const GrainSlab& slab() const { return slab_; }
+  /// Ghost grains stored after the owned ones (0 on one rank).
+  std::size_t ghost_count() const { return p_.size() - owned(); }
   double time() const { return time_; }                   ///< simulated time, s
   long long steps() const { return steps_; }              ///< steps taken
   const Contact& law() const { return law_; }             ///< the validated contact law
@@ -116,6 +148,7 @@ class System {
   /// Turns sleeping grains on or off between steps (validated: throws lesdem::Error, nothing
   /// changed); turning it off wakes every grain.
   void set_sleeping(const Sleeping& s) {
+    if (distributed_ && s.enabled) throw Error("dem.sleep.enabled", "true", "false over several ranks (sleeping grains are not distributed)");
     cfg_.sleep = s.validated();
     sleep_.configure(cfg_.sleep, p_.size());
   }
@@ -158,6 +191,16 @@ class System {
     if (const double m = density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; !(m > 0.0) || !std::isfinite(m))
       throw Error("dem.grain.radius", lesdem::detail::to_text(radius),
                   "a radius whose mass 4/3 pi density r^3 (density " + lesdem::detail::to_text(density) + ") is > 0 and finite");
+    if (distributed_) {
+      // Every rank adds every grain of the scene in the same order, so that the global ids are
+      // the serial ones; the rank whose slab holds the centre keeps it.
+      list_valid_ = false, crit_valid_ = false;
+      if (!slab_.holds() || !slab_.owns(wrapped_z(x[2], slab_.lz))) {
+        p_.skip_global_id();
+        return not_stored;
+      }
+      drop_ghosts();
+    }
     const std::size_t i = p_.add();
     p_.template get<field::Position>(i) = x;
     p_.template get<field::Velocity>(i) = v;
@@ -169,6 +212,7 @@ class System {
       p_.template get<field::Omega>(i) = omega;
       p_.template get<field::Inertia>(i) = 0.4 * m * radius * radius;
     }
+    if (distributed_) n_own_ = p_.size();
     if constexpr (has_history) wall_hist_.resize(p_.size() * cfg_.walls.size());
     x_ref_.resize(3 * p_.size());
     sleep_.resize(p_.size());
@@ -178,6 +222,7 @@ class System {
   }
 
   /// Largest safe time step: dt_safety x the smallest critical time of the law over grains, s.
+  /// Collective over several ranks when grains or the law changed since the last call.
   double stable_dt() const {
     if (!crit_valid_) {
       double c = std::numeric_limits<double>::infinity();
@@ -185,6 +230,7 @@ class System {
         const double r = p_.template get<field::Radius>(i), m = p_.template get<field::Mass>(i);
         c = std::min(c, static_cast<double>(law_.critical_time({r, m / (4.0 / 3.0 * std::numbers::pi * r * r * r), 1.0})));
       }
+      if (distributed_) c = -comm_.max(-c);  // the smallest over ranks (every rank steps alike)
       crit_ = c;
       crit_valid_ = true;
     }
@@ -212,7 +258,7 @@ class System {
     check_dt(dt);
     reordered_ = false;
     dt_ = dt;
-    if (p_.empty()) {
+    if (p_.empty() && !distributed_) {
       time_ += dt, ++steps_;
       return;
     }
@@ -226,13 +272,17 @@ class System {
     const bool check = sleep_.due(steps_ + 1);     // a sleep check after this step
     const DriftExtent moved = kick_and_drift<has_rotation>(0.5 * dt, dt, kick_columns(), p_.template data<field::Position>(), x_ref_.data(),
                                                           cfg_.gravity, ext, cfg_.outflow.enabled ? cfg_.outflow.axis : -1, loops(), frozen);
-    if (!list_valid_ || 4.0 * moved.disp2 > skin_ * skin_) rebuild(nullptr);
+    const double disp2 = distributed_ ? comm_.max(moved.disp2) : moved.disp2;  // a rebuild is every rank's
+    if (!list_valid_ || 4.0 * disp2 > skin_ * skin_) rebuild(nullptr);
+    else if (split_) update_ghosts(p_, n_own_, ghost_plan_, slab_, comm_);
     compute_forces(check);  // a check's step evaluates every pair: the sleepers' net forces
     force_and_half_kick<has_rotation>(0.5 * dt, kick_columns(), cfg_.gravity, ext, loops(), frozen, check ? sleep_.load() : nullptr);
     time_ += dt;
     ++steps_;
     if (check) check_sleep();
-    end_of_step(cfg_.outflow.enabled && moved.lead > cfg_.outflow.position);
+    bool remove = cfg_.outflow.enabled && moved.lead > cfg_.outflow.position;
+    if (distributed_) remove = comm_.max(std::int64_t{remove}) != 0;  // its rebuild is every rank's
+    end_of_step(remove);
   }
 
   /// Saves the whole dynamic state (grains, neighbour list, contact and wall histories,
@@ -266,6 +316,16 @@ class System {
     w.put(prefix + "outflow.masses", outflow_.masses);
     w.put(prefix + "outflow.times", outflow_.times);
     sleep_.save(w, prefix);
+    if (split_) {
+      std::vector<std::int64_t> sl{comm_.size(), comm_.rank(), slab_.nz_total, static_cast<std::int64_t>(n_own_),
+                                   static_cast<std::int64_t>(list_owned_), static_cast<std::int64_t>(ghost_plan_.from_prev),
+                                   static_cast<std::int64_t>(ghost_plan_.from_next)};
+      w.put(prefix + "slab", sl);
+      w.put(prefix + "slab.ghosts_down", std::vector<std::int64_t>(ghost_plan_.down.begin(), ghost_plan_.down.end()));
+      w.put(prefix + "slab.ghosts_up", std::vector<std::int64_t>(ghost_plan_.up.begin(), ghost_plan_.up.end()));
+      w.put(prefix + "slab.shifts", std::vector<double>{ghost_plan_.shift_down, ghost_plan_.shift_up});
+      w.put(prefix + "slab.list_ids", list_gids_);
+    }
   }
   /// Restores a state written by save() (throws lesdem::Error on a missing or damaged record).
   template <class Reader>
@@ -301,6 +361,28 @@ class System {
     outflow_.masses = r.template get_vector<double>(prefix + "outflow.masses");
     outflow_.times = r.template get_vector<double>(prefix + "outflow.times");
     sleep_.load(r, prefix, p_.size());
+    if (split_) {
+      const auto sl = r.template get_vector<std::int64_t>(prefix + "slab");
+      if (sl.size() != 7) throw Error("checkpoint record " + prefix + "slab", std::to_string(sl.size()) + " values", "7");
+      if (sl[0] != comm_.size() || sl[1] != comm_.rank() || sl[2] != slab_.nz_total)
+        throw Error("checkpoint " + prefix + "slab (ranks, rank, planes)",
+                    std::to_string(sl[0]) + ", " + std::to_string(sl[1]) + ", " + std::to_string(sl[2]),
+                    std::to_string(comm_.size()) + ", " + std::to_string(comm_.rank()) + ", " + std::to_string(slab_.nz_total) +
+                        " (a distributed state resumes at the rank count and slabs it was written with)");
+      n_own_ = static_cast<std::size_t>(sl[3]), list_owned_ = static_cast<std::size_t>(sl[4]);
+      ghost_plan_.from_prev = static_cast<std::size_t>(sl[5]), ghost_plan_.from_next = static_cast<std::size_t>(sl[6]);
+      const auto down = r.template get_vector<std::int64_t>(prefix + "slab.ghosts_down");
+      const auto up = r.template get_vector<std::int64_t>(prefix + "slab.ghosts_up");
+      const auto sh = r.template get_vector<double>(prefix + "slab.shifts");
+      if (sh.size() != 2) throw Error("checkpoint record " + prefix + "slab.shifts", std::to_string(sh.size()) + " values", "2");
+      ghost_plan_.down.assign(down.begin(), down.end()), ghost_plan_.up.assign(up.begin(), up.end());
+      ghost_plan_.shift_down = sh[0], ghost_plan_.shift_up = sh[1];
+      list_gids_ = r.template get_vector<std::uint64_t>(prefix + "slab.list_ids");
+      if (n_own_ + ghost_plan_.ghosts() != p_.size())
+        throw Error("checkpoint " + prefix + "slab grains", std::to_string(p_.size()), std::to_string(n_own_ + ghost_plan_.ghosts()) + " (owned and ghosts)");
+    } else if (distributed_ && r.contains(prefix + "slab")) {
+      throw Error("checkpoint " + prefix + "slab", "a state split over ranks", "one holder's state (the rank count it was written with)");
+    }
     crit_valid_ = false;
     reordered_ = false;
   }
@@ -312,11 +394,12 @@ class System {
   /// Rebuilds the neighbour list now (also done automatically when needed).
   void rebuild_neighbors() { rebuild(nullptr); }
 
-  /// Translational + rotational kinetic energy, J.
+  /// Translational + rotational kinetic energy, J (of every rank's grains: collective over
+  /// several ranks).
   double kinetic_energy() const {
     const double* v = p_.template data<field::Velocity>();
     const double* m = p_.template data<field::Mass>();
-    return loops().sum("lesdem::dem::kinetic_energy", 0, static_cast<std::ptrdiff_t>(p_.size()), 0.0, [&](std::ptrdiff_t i) {
+    const double e = loops().sum("lesdem::dem::kinetic_energy", 0, static_cast<std::ptrdiff_t>(owned()), 0.0, [&](std::ptrdiff_t i) {
       double e = 0.5 * m[i] * (v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2]);
       if constexpr (has_rotation) {
         const double* w = p_.template data<field::Omega>();
@@ -325,13 +408,15 @@ class System {
       }
       return e;
     });
+    return distributed_ ? comm_.sum(e) : e;
   }
-  /// Largest grain speed, m/s.
+  /// Largest grain speed, m/s (collective over several ranks, like kinetic_energy).
   double max_speed() const {
     const double* v = p_.template data<field::Velocity>();
-    return std::sqrt(loops().max("lesdem::dem::max_speed", 0, static_cast<std::ptrdiff_t>(p_.size()), 0.0, [&](std::ptrdiff_t i) {
+    const double v2 = loops().max("lesdem::dem::max_speed", 0, static_cast<std::ptrdiff_t>(owned()), 0.0, [&](std::ptrdiff_t i) {
       return v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
-    }));
+    });
+    return std::sqrt(distributed_ ? comm_.max(v2) : v2);
   }
 
   /// Largest overlap / diameter over grain pairs (of the current neighbour list) and
@@ -344,7 +429,7 @@ class System {
     const std::uint32_t* nb = list_.neighbors();
     const std::uint8_t* img = list_.images();
     const auto& sh = list_.shifts();
-    return loops().max("lesdem::dem::max_overlap", 0, static_cast<std::ptrdiff_t>(p_.size()), 0.0, [&](std::ptrdiff_t ii) {
+    return loops().max("lesdem::dem::max_overlap", 0, static_cast<std::ptrdiff_t>(owned()), 0.0, [&](std::ptrdiff_t ii) {
       const auto i = static_cast<std::size_t>(ii);
       double worst = 0.0;
       for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
@@ -366,6 +451,7 @@ class System {
       if (!std::isfinite(g[d])) throw Error("dem.gravity", lesdem::detail::to_text(g[d]), "finite");
   }
   int threads() const { return p_.size() < cfg_.parallel_threshold ? 1 : std::max(1, max_threads()); }
+  std::size_t owned() const { return split_ ? n_own_ : p_.size(); }  // grains this rank advances
   detail::GrainLoops loops() const { return {threads()}; }
   GrainColumns columns() const {
     GrainColumns g;
@@ -383,7 +469,7 @@ class System {
 
   template <class External>
   void add_external_forces(External& ext) {
-    dem::add_external_forces(ext, p_.template data<field::Force>(), p_.size(), loops());
+    dem::add_external_forces(ext, p_.template data<field::Force>(), owned(), loops());
   }
 
   KickColumns kick_columns() {
@@ -396,8 +482,13 @@ class System {
       c.torque = p_.template data<field::Torque>();
       c.inertia = p_.template data<field::Inertia>();
     }
-    c.n = p_.size();
+    c.n = owned();
     return c;
+  }
+  GrainColumns owned_columns() const {
+    GrainColumns g = columns();
+    g.n = owned();
+    return g;
   }
 
   /// The contact and wall forces; all_pairs: also the pairs of two sleepers (a sleep
@@ -416,8 +507,9 @@ class System {
       contacts_ = contacts_pass_.run(g, list_, hist, law_, rolling_, dt_, threads(), F, T);
     [[maybe_unused]] history_type* wall_hist = nullptr;
     if constexpr (has_history) wall_hist = wall_hist_.data();
+    const GrainColumns mine = owned_columns();  // a ghost's wall contact is its owner's
     for (std::size_t w = 0; w < cfg_.walls.size(); ++w)
-      add_wall_contacts<has_rotation>(cfg_.walls, w, wall_cand_[w], g, law_, rolling_, dt_, wall_hist, loops(), F, T);
+      add_wall_contacts<has_rotation>(cfg_.walls, w, wall_cand_[w], mine, law_, rolling_, dt_, wall_hist, loops(), F, T);
   }
 
   /// Sleep and wake decisions (sleeping.hpp) at the current state.
@@ -437,15 +529,11 @@ class System {
   /// Rebuilds list, wall candidates and carries histories. new_to_old maps current indices to
   /// the indices the old list used (nullptr: same indices, grains past the old size are new).
   void rebuild(const std::vector<std::size_t>* new_to_old) {
+    if (split_) return rebuild_slab(new_to_old);
     const double t0 = wall_seconds();
     const std::size_t n = p_.size();
     double* x = p_.template data<field::Position>();
-    const double* rad = p_.template data<field::Radius>();
-    if (skin_ <= 0.0) {
-      double rmax = 0.0;
-      for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, rad[i]);
-      skin_ = cfg_.skin > 0.0 ? cfg_.skin : 0.4 * rmax;
-    }
+    if (skin_ <= 0.0) skin_ = cfg_.skin > 0.0 ? cfg_.skin : 0.4 * largest_radius();
     wrap_periodic(cfg_.domain, x, n, loops());
     const std::size_t old_n = list_.size();
     // The old list kept as a member: its buffers (and, through the swap, hist_'s) are
@@ -459,7 +547,7 @@ class System {
         old.history.swap(hist_);
       }
     }
-    list_.build(x, rad, n, cfg_.domain, skin_, threads() > 1);
+    list_.build(x, p_.template data<field::Radius>(), n, cfg_.domain, skin_, threads() > 1);
     const GrainColumns g = columns();
     if constexpr (has_history) {
       hist_.assign(list_.num_pairs(), history_type{});
@@ -475,10 +563,149 @@ class System {
     rebuild_seconds_ += wall_seconds() - t0;
   }
 
+  /// The largest radius stored (over every rank's grains when distributed).
+  double largest_radius() const {
+    const double* rad = p_.template data<field::Radius>();
+    double rmax = 0.0;
+    for (std::size_t i = 0; i < owned(); ++i) rmax = std::max(rmax, rad[i]);
+    return distributed_ ? comm_.max(rmax) : rmax;
+  }
+
+  /// Splits the span among the ranks (the constructor, over more than one rank).
+  void configure_slabs(int planes) {
+    distributed_ = true;
+    const Domain& d = cfg_.domain;
+    if (!d.periodic[2]) throw Error("dem.domain.periodic[2]", "false", "true over several ranks (the grains are split in z slabs of the periodic span)");
+    if (d.lo.z() != 0.0) throw Error("dem.domain.lo[2]", lesdem::detail::to_text(d.lo.z()), "0 over several ranks (the slabs split [0, lz))");
+    if (cfg_.sleep.enabled) throw Error("dem.sleep.enabled", "true", "false over several ranks (sleeping grains are not distributed)");
+    if (planes == 0) planes = comm_.size();
+    require_at_least("dem slab_planes", planes, 1);
+    slab_ = grain_slab(planes, d.hi.z(), comm_);
+    split_ = slab_.holders > 1;
+    slab_domain_ = d;
+    slab_domain_.periodic[2] = !split_;  // ghosts sit beyond the faces, shifted: no image in z
+  }
+
+  /// Drops the ghosts (before grains are added or the slabs' grains exchanged).
+  void drop_ghosts() {
+    if (!split_) return;
+    p_.truncate(n_own_);
+    ghost_plan_ = {};
+  }
+
+  /// A rebuild over z slabs: the grains migrate (with their wall histories and the histories
+  /// of their contacts), the ghosts are chosen anew, the list is built over the owned rows,
+  /// and every contact gets its history: from this rank's old list where one of its grains was
+  /// owned here, else from the histories that arrived with its grain. Collective.
+  void rebuild_slab(const std::vector<std::size_t>* new_to_old) {
+    const double t0 = wall_seconds();
+    const std::size_t nw = cfg_.walls.size();
+    // Where the grains stood before the step: the order at this call, or before end_of_step's
+    // permutation (new_to_old), by global id.
+    std::unordered_map<std::uint64_t, std::size_t> before;
+    before.reserve(n_own_);
+    for (std::size_t i = 0; i < n_own_; ++i) before.emplace(p_.template get<field::GlobalId>(i), new_to_old ? (*new_to_old)[i] : i);
+    drop_ghosts();
+    const double rmax = largest_radius();
+    if (skin_ <= 0.0) skin_ = cfg_.skin > 0.0 ? cfg_.skin : 0.4 * rmax;
+    double* x = p_.template data<field::Position>();
+    wrap_periodic(slab_domain_, x, n_own_, loops());  // x and y; z is the migration's
+    for (std::size_t i = 0; i < n_own_; ++i) x[3 * i + 2] = wrapped_z(x[3 * i + 2], slab_.lz);
+    // The leaving grains' contact histories, to the slab each enters.
+    std::vector<double> hist_down, hist_up;
+    if constexpr (has_history) {
+      std::unordered_map<std::uint64_t, int> leaving;
+      for (std::size_t i = 0; i < n_own_; ++i)
+        if (const int side = side_of(slab_, x[3 * i + 2]); side != 0) leaving.emplace(p_.template get<field::GlobalId>(i), side);
+      if (!leaving.empty() && list_.size() == list_gids_.size())
+        pack_leaving_histories(list_, hist_.data(), list_gids_, leaving, hist_down, hist_up);
+    }
+    // Wall histories travel with their grains, as doubles.
+    std::vector<double> wall_rows;
+    constexpr std::size_t hd = has_history ? sizeof(history_type) / sizeof(double) : 0;
+    if constexpr (has_history) {
+      detail::check_history_layout<history_type>();
+      wall_rows.resize(wall_hist_.size() * hd);
+      if (!wall_rows.empty()) std::memcpy(wall_rows.data(), static_cast<const void*>(wall_hist_.data()), wall_rows.size() * sizeof(double));
+    }
+    migrate(p_, slab_, comm_, GrainRows{has_history ? &wall_rows : nullptr, nw * hd});
+    n_own_ = p_.size();
+    if constexpr (has_history) {
+      wall_hist_.resize(n_own_ * nw);
+      if (!wall_rows.empty()) std::memcpy(static_cast<void*>(wall_hist_.data()), wall_rows.data(), wall_rows.size() * sizeof(double));
+    }
+    [[maybe_unused]] ArrivedHistories<history_type> arrived;
+    if constexpr (has_history) {
+      auto [from_prev, from_next] = detail::swap_with_neighbours(slab_, comm_, hist_down, hist_up, 400);
+      arrived.add(from_prev);
+      arrived.add(from_next);
+    }
+    ghost_plan_ = exchange_ghosts(p_, slab_, 2.0 * rmax + skin_, comm_, ghost_scratch_);
+    p_.append(ghost_scratch_);
+    const std::size_t n = p_.size();
+    x = p_.template data<field::Position>();
+    // The old list's grains by global id: a grain's index there, or none.
+    const std::size_t old_owned = list_owned_;
+    OldContacts<history_type>& old = old_contacts_;
+    old.offsets.clear(), old.neighbors.clear(), old.history.clear();
+    std::vector<std::size_t> to_old(n, OldIndex::none);
+    if constexpr (has_history) {
+      if (list_.size() > 0 && list_.size() == list_gids_.size()) {
+        old.offsets.assign(list_.offsets(), list_.offsets() + list_.size() + 1);
+        old.neighbors.assign(list_.neighbors(), list_.neighbors() + list_.num_pairs());
+        old.history.swap(hist_);
+        std::unordered_map<std::uint64_t, std::size_t> old_index;
+        old_index.reserve(list_gids_.size());
+        for (std::size_t i = 0; i < list_gids_.size(); ++i) old_index.emplace(list_gids_[i], i);
+        for (std::size_t i = 0; i < n; ++i)
+          if (const auto it = old_index.find(p_.template get<field::GlobalId>(i)); it != old_index.end()) to_old[i] = it->second;
+      }
+    }
+    list_.build(x, p_.template data<field::Radius>(), n, slab_domain_, skin_, threads() > 1, n_own_);
+    const GrainColumns g = columns();
+    if constexpr (has_history) {
+      hist_.assign(list_.num_pairs(), history_type{});
+      if (!old.empty()) carry_histories(list_, g, old, OldIndex{&to_old, 0}, loops(), hist_.data());
+      if (!arrived.empty()) {  // pairs of which this rank owned neither grain at the last rebuild
+        const std::uint32_t* off = list_.offsets();
+        const std::uint32_t* nb = list_.neighbors();
+        const std::uint8_t* img = list_.images();
+        const std::uint64_t* gid = p_.template data<field::GlobalId>();
+        auto was_mine = [&](std::size_t i) { return to_old[i] != OldIndex::none && to_old[i] < old_owned; };
+        for (std::size_t i = 0; i < n_own_; ++i) {
+          if (was_mine(i)) continue;
+          for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+            const std::size_t j = nb[k];
+            if (was_mine(j)) continue;
+            const detail::Separation sep = detail::separation(x, i, j, list_.shifts()[img[k]]);
+            if (detail::touching(sep.r2, g.radius[i] + g.radius[j])) arrived.find(gid[i], gid[j], hist_[k]);
+          }
+        }
+      }
+    }
+    [[maybe_unused]] history_type* wall_hist = nullptr;
+    if constexpr (has_history) wall_hist = wall_hist_.data();
+    find_wall_candidates(cfg_.walls, owned_columns(), skin_, wall_cand_, wall_hist, loops());
+    x_ref_.assign(x, x + 3 * n_own_);
+    list_gids_.assign(p_.template data<field::GlobalId>(), p_.template data<field::GlobalId>() + n);
+    list_owned_ = n_own_;
+    // The storage order changed: each grain's index before the step (composed with an earlier
+    // rebuild of the same step), or none for a grain that arrived.
+    std::vector<std::size_t> perm(n_own_, OldIndex::none);
+    for (std::size_t i = 0; i < n_own_; ++i)
+      if (const auto it = before.find(p_.template get<field::GlobalId>(i)); it != before.end())
+        perm[i] = reordered_ ? (it->second == OldIndex::none ? OldIndex::none : perm_[it->second]) : it->second;
+    perm_ = std::move(perm);
+    reordered_ = true;
+    list_valid_ = true;
+    ++rebuilds_;
+    rebuild_seconds_ += wall_seconds() - t0;
+  }
+
   /// Outflow removal (`remove`: some grain is past the outflow face) and periodic Morton
   /// re-sort (the only places indices change).
   void end_of_step(bool remove) {
-    const std::size_t n = p_.size();
+    const std::size_t n = owned();
     const double* x = p_.template data<field::Position>();
     const bool sort = cfg_.resort_interval > 0 && steps_ - last_sort_ >= cfg_.resort_interval;
     if (!remove && !sort) return;
@@ -489,12 +716,13 @@ class System {
       morton_sort(new_to_old, list_, x, gid, n);
       last_sort_ = steps_;
     }
-    p_.permute(new_to_old);
+    p_.permute(new_to_old);  // the ghosts dropped too
+    if (split_) n_own_ = p_.size(), ghost_plan_ = {};
     if constexpr (has_history) permute_wall_histories(wall_hist_, new_to_old, cfg_.walls.size());
     x_ref_.resize(3 * p_.size());
     sleep_.permute(new_to_old);
     rebuild(&new_to_old);
-    perm_ = std::move(new_to_old);
+    if (!split_) perm_ = std::move(new_to_old);  // over slabs the rebuild composed it with the migration
     reordered_ = true;
     crit_valid_ = crit_valid_ && !remove;
   }
@@ -512,6 +740,16 @@ class System {
   SleepState sleep_;
   OutflowRecord outflow_;
   std::vector<std::size_t> perm_;
+  // Over several ranks: the slab, its grains' share of the store and the ghosts' plan.
+  [[no_unique_address]] Comm comm_;
+  GrainSlab slab_{};
+  Domain slab_domain_{};                  // the domain without the z images (ghosts instead)
+  bool distributed_ = false, split_ = false;  // more than one rank; more than one holds grains
+  std::size_t n_own_ = 0;                 // grains owned (split): [0, n_own_) of p_, ghosts after
+  GhostPlan ghost_plan_;
+  particles_type ghost_scratch_;
+  std::vector<std::uint64_t> list_gids_;  // global id of every row of the list at its build (split)
+  std::size_t list_owned_ = 0;            // owned rows at the list's build (split)
   double time_ = 0.0, dt_ = 0.0, skin_ = 0.0, rebuild_seconds_ = 0.0;
   mutable double crit_ = 0.0;
   mutable bool crit_valid_ = false;
