@@ -19,63 +19,20 @@
 
 #include "lesdem/presets.hpp"
 
+#include "barchan_bench_scene.hpp"
+
 namespace ld = lesdem;
 using Scene = ld::presets::PaperBarchan;
-using Fluid = Scene::fluid_type;
-using Grains = Scene::grains_type;
-using Grid = Fluid::grid_type;
+using ld::bench::paper;
+using ld::bench::reduced;
 
 namespace {
-struct Case {
-  double lx, ly, lz;
-  int nx, ny, nz;
-  double expansion_ratio, first_cell;
-  double u_bulk, u_tau;
-  long long grains;
-  double pile_radius, pile_x;
-};
-constexpr Case reduced{0.14, 0.025, 0.06, 56, 48, 48, 0.0, 5.0e-5, 0.272, 0.0168, 5000, 0.0125, 0.03};
-constexpr Case paper{0.3, 0.05, 0.16, 150, 150, 160, 19.0, 0.0, 0.294, 0.0168, 40000, 0.025, 0.05};
-
-Grains make_grains(const Case& c) {
-  ld::dem::SystemConfig cfg;
-  cfg.domain.hi = ld::Vec3(c.lx, c.ly, c.lz);
-  cfg.domain.periodic = {false, false, true};
-  cfg.walls = {ld::dem::PlaneWall::floor(0.0), ld::dem::PlaneWall::lid(c.ly),
-               ld::dem::PlaneWall{ld::Vec3::Zero(), ld::Vec3::UnitX(), ld::Vec3::Zero()}};
-  cfg.outflow = ld::dem::Outflow{true, 0, c.lx};
-  cfg.gravity = ld::Vec3(0.0, -9.81, 0.0);
-  Grains g(ld::dem::contact::HertzMindlin{}, cfg, ld::dem::rolling::ConstantTorque{0.05});
-  // A cubic lattice cone (spacing 1.01 d) holding the preset's grains, filled from the floor up.
-  const double d = 0.5e-3, a = 1.01 * d;
-  const double h = 3.0 * static_cast<double>(c.grains) * a * a * a / (std::numbers::pi * c.pile_radius * c.pile_radius);
-  long long added = 0;
-  for (int iy = 0; added < c.grains; ++iy) {
-    const double y = 0.5 * d + iy * a, rmax = c.pile_radius * (1.0 - y / (1.3 * h));
-    if (rmax <= 0.0) break;
-    const int m = static_cast<int>(rmax / a);
-    for (int ix = -m; ix <= m && added < c.grains; ++ix)
-      for (int iz = -m; iz <= m && added < c.grains; ++iz)
-        if (std::hypot(ix * a, iz * a) < rmax) {
-          g.add_grain(ld::Vec3(c.pile_x + ix * a, y, 0.5 * c.lz + iz * a), 0.5 * d, 2500.0);
-          ++added;
-        }
-  }
-  return g;
+std::unique_ptr<Scene> make_scene(const ld::bench::BarchanCase& c) {
+  return std::make_unique<Scene>(ld::bench::barchan_fluid<Scene::fluid_type>(c), ld::bench::barchan_grains<Scene::grains_type>(c),
+                                 Scene::coupling_type{}, ld::bench::barchan_stepper_config());
 }
 
-std::unique_ptr<Scene> make_scene(const Case& c) {
-  auto fluid = [c] {
-    Fluid f(Grid(c.lx, c.ly, c.lz, c.nx, c.ny, c.nz, ld::grid::GeometricStretching{c.expansion_ratio, c.first_cell}),
-            ld::fluid::FluidProperties{1000.0, 1e-6}, ld::fluid::sgs::Wale{0.325}, ld::fluid::forcing::ConstantFlowRate{c.u_bulk});
-    f.set_turbulent(c.u_bulk, c.u_tau, 0.15, 1);
-    return f;
-  };
-  return std::make_unique<Scene>(fluid, make_grains(c), Scene::coupling_type{},
-                                 ld::StepperConfig{.dem_dt = 5e-6, .fluid_dt = 0.0, .cfl = 0.5, .max_fluid_dt = 2e-3});
-}
-
-void interval(benchmark::State& st, const Case& c, int warm_up) {
+void interval(benchmark::State& st, const ld::bench::BarchanCase& c, int warm_up) {
   auto sim = make_scene(c);
   // Untimed intervals first: the plans, the weights, the first neighbour builds, and the
   // first touch of every buffer (a page fault costs ~20 us on this VM: in the first few

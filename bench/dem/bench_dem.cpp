@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lesdem/dem.hpp"
+#include "settled_bed.hpp"
 
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
@@ -25,55 +26,16 @@ using Grains = dem::System<dem::contact::HertzMindlin>;
 using RollingGrains = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
 
 namespace {
-constexpr double kD = 0.5e-3, kRho = 2500.0, kDt = 5e-6, kLy = 0.05;
+constexpr double kD = lesdem::bench::bed_diameter, kRho = lesdem::bench::bed_density, kDt = lesdem::bench::bed_dt;
+using lesdem::bench::bed_law;
 
-dem::contact::HertzMindlin law() {
-  dem::contact::HertzMindlin l;  // the paper's grains; LIGGGHTS' damping mapping as in the peer run
-  l.restitution_model = dem::RestitutionModel::liggghts;
-  return l;
-}
-
-dem::SystemConfig config(double lx, double lz) {
-  dem::SystemConfig c;
-  c.domain.lo = Vec3::Zero();
-  c.domain.hi = Vec3(lx, kLy, lz);
-  c.domain.periodic = {true, false, true};
-  c.walls = {dem::PlaneWall::floor(0.0), dem::PlaneWall::lid(kLy)};
-  c.skin = 1e-4;  // LIGGGHTS: neighbor 0.0001 bin
-  return c;
-}
+dem::contact::HertzMindlin law() { return bed_law(); }
+dem::SystemConfig config(double lx, double lz) { return lesdem::bench::bed_config(lx, lz); }
 
 /// Settled base bed of n grains (positions), poured as in LIGGGHTS' in.settle, cached.
 std::vector<Vec3> base_bed(std::size_t n, double l) {
-  const std::string file = "lesdem_bench_dem_bed_" + std::to_string(n) + ".csv";
-  std::vector<Vec3> x;
-  if (std::ifstream in(file); in) {
-    double a, b, c;
-    char s1, s2;
-    while (in >> a >> s1 >> b >> s2 >> c) x.emplace_back(a, b, c);
-    if (x.size() == n) return x;
-    x.clear();
-  }
-  Grains s(law(), config(l, l));
-  const double slab_top = 0.0003 + 0.012 * static_cast<double>(n) / 40000.0 * (0.03 * 0.03) / (l * l);
-  const auto g = dem::insertion::random_fill(dem::insertion::Box{Vec3(0, 0.0003, 0), Vec3(l, slab_top, l)}, n,
-                                             dem::insertion::Diameters{kD, kD}, 32452867);
-  for (const auto& q : g) s.add_grain(q.centre, q.radius, kRho, Vec3(0, -0.05, 0));
-  const double ke_limit = 2e-9 * static_cast<double>(n) / 40000.0;  // LIGGGHTS' settled criterion
-  for (int chunk = 0; chunk < 24; ++chunk) {
-    for (int k = 0; k < 5000; ++k) s.step(kDt);
-    if (chunk >= 2 && s.kinetic_energy() < ke_limit) break;
-  }
-  const auto& p = s.particles();
-  std::ofstream out(file);
-  char buf[128];
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const Vec3 q = p.get<dem::field::Position>(i);
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\n", q.x(), q.y(), q.z());
-    out << buf;
-    x.push_back(q);
-  }
-  return x;
+  if (auto x = lesdem::bench::read_bed(lesdem::bench::bed_cache(n)); x.size() == n) return x;
+  return lesdem::bench::pour_bed(n, l);
 }
 
 template <class G>

@@ -11,3 +11,12 @@ if(LESDEM_BUILD_TESTS)
   set_tests_properties(mpi.scaling_dem PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+add_executable(lesdem_scaling_barchan scaling_barchan.cpp)
+target_link_libraries(lesdem_scaling_barchan PRIVATE lesdem::lesdem lesdem_warnings)
+if(LESDEM_BUILD_TESTS)
+  add_test(NAME mpi.scaling_barchan
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
+                   $<TARGET_FILE:lesdem_scaling_barchan> --case reduced --warm-up 1 --intervals 1 ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(mpi.scaling_barchan PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+endif()

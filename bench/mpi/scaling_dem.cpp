@@ -23,60 +23,18 @@
 #include "lesdem/dem.hpp"
 #include "lesdem/parallel.hpp"
 
+#include "../dem/settled_bed.hpp"
+
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
 
 namespace {
-constexpr double kD = 0.5e-3, kRho = 2500.0, kDt = 5e-6, kLy = 0.05;
-
-dem::contact::HertzMindlin law() {
-  dem::contact::HertzMindlin l;
-  l.restitution_model = dem::RestitutionModel::liggghts;
-  return l;
-}
-dem::SystemConfig config(double lx, double lz) {
-  dem::SystemConfig c;
-  c.domain.lo = Vec3::Zero();
-  c.domain.hi = Vec3(lx, kLy, lz);
-  c.domain.periodic = {true, false, true};
-  c.walls = {dem::PlaneWall::floor(0.0), dem::PlaneWall::lid(kLy)};
-  c.skin = 1e-4;
-  return c;
-}
-
-// The settled base bed of bench/dem (the same pour and the same cache file): rank 0 pours it
-// or reads the cache, every rank reads the file it wrote.
+// The settled base bed of bench/dem (the same pour and cache file): rank 0 pours it or reads
+// the cache, every rank reads the file it wrote.
 std::vector<Vec3> base_bed(std::size_t n, double l, const lesdem::parallel::Mpi& comm) {
-  const std::string file = "lesdem_bench_dem_bed_" + std::to_string(n) + ".csv";
-  auto read = [&]() {
-    std::vector<Vec3> x;
-    std::ifstream in(file);
-    double a, b, c;
-    char s1, s2;
-    while (in >> a >> s1 >> b >> s2 >> c) x.emplace_back(a, b, c);
-    return x;
-  };
-  if (comm.rank() == 0 && read().size() != n) {
-    dem::System<dem::contact::HertzMindlin> s(law(), config(l, l));
-    const double slab_top = 0.0003 + 0.012 * static_cast<double>(n) / 40000.0 * (0.03 * 0.03) / (l * l);
-    const auto g = dem::insertion::random_fill(dem::insertion::Box{Vec3(0, 0.0003, 0), Vec3(l, slab_top, l)}, n,
-                                               dem::insertion::Diameters{kD, kD}, 32452867);
-    for (const auto& q : g) s.add_grain(q.centre, q.radius, kRho, Vec3(0, -0.05, 0));
-    const double ke_limit = 2e-9 * static_cast<double>(n) / 40000.0;
-    for (int chunk = 0; chunk < 24; ++chunk) {
-      for (int k = 0; k < 5000; ++k) s.step(kDt);
-      if (chunk >= 2 && s.kinetic_energy() < ke_limit) break;
-    }
-    std::ofstream out(file);
-    char buf[128];
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const Vec3 q = s.particles().get<dem::field::Position>(i);
-      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\n", q.x(), q.y(), q.z());
-      out << buf;
-    }
-  }
+  if (comm.rank() == 0 && lesdem::bench::read_bed(lesdem::bench::bed_cache(n)).size() != n) lesdem::bench::pour_bed(n, l);
   comm.barrier();
-  return read();
+  return lesdem::bench::read_bed(lesdem::bench::bed_cache(n));
 }
 }  // namespace
 
@@ -101,15 +59,15 @@ int main(int argc, char** argv) {
     const double l0 = 0.03 * std::sqrt(static_cast<double>(n0) / 40000.0);
     const auto x0 = base_bed(n0, l0, comm);
     using Bed = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque, dem::rotation::Free, lesdem::parallel::Mpi>;
-    Bed s(law(), config(l0 * tiles, l0 * tiles), dem::rolling::ConstantTorque{0.05}, comm);
+    Bed s(lesdem::bench::bed_law(), lesdem::bench::bed_config(l0 * tiles, l0 * tiles), dem::rolling::ConstantTorque{0.05}, comm);
     for (int a = 0; a < tiles; ++a)
       for (int b = 0; b < tiles; ++b)
-        for (const auto& q : x0) s.add_grain(q + Vec3(a * l0, 0, b * l0), 0.5 * kD, kRho);
-    for (int k = 0; k < 2000; ++k) s.step(kDt);  // rest, histories built, Morton sorted (as bench/dem)
+        for (const auto& q : x0) s.add_grain(q + Vec3(a * l0, 0, b * l0), 0.5 * lesdem::bench::bed_diameter, lesdem::bench::bed_density);
+    for (int k = 0; k < 2000; ++k) s.step(lesdem::bench::bed_dt);  // rest, histories built, Morton sorted (as bench/dem)
     const long long rebuilds0 = s.rebuild_count();
     comm.barrier();
     const double t0 = lesdem::wall_seconds();
-    for (int k = 0; k < steps; ++k) s.step(kDt);
+    for (int k = 0; k < steps; ++k) s.step(lesdem::bench::bed_dt);
     const double mine = lesdem::wall_seconds() - t0;
     const double slowest = comm.max(mine), mean = comm.sum(mine) / comm.size();
     const auto owned = static_cast<std::int64_t>(s.size()), ghosts = static_cast<std::int64_t>(s.ghost_count());

@@ -2,7 +2,7 @@
 # The distributed tests (only with LESDEM_WITH_MPI; scripts/test-mpi): one executable with its
 # own main (MPI_Init and MPI_Finalize around Catch's session), run under mpirun at 1, 2 and 4
 # ranks (4 oversubscribed on a 2-core machine: correctness, not timing), one thread per rank.
-add_executable(lesdem_tests_mpi mpi_main.cpp test_communicator.cpp test_slab_poisson.cpp test_slab_halo.cpp test_slab_channel.cpp test_slab_exchange.cpp test_slab_dem.cpp)
+add_executable(lesdem_tests_mpi mpi_main.cpp test_communicator.cpp test_slab_poisson.cpp test_slab_halo.cpp test_slab_channel.cpp test_slab_exchange.cpp test_slab_dem.cpp test_slab_coupling.cpp)
 target_link_libraries(lesdem_tests_mpi PRIVATE lesdem::lesdem lesdem_warnings Catch2::Catch2)
 target_compile_options(lesdem_tests_mpi PRIVATE -Werror)
 target_include_directories(lesdem_tests_mpi PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # common/ helpers

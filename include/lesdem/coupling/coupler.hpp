@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
@@ -65,13 +66,20 @@ struct FaceSource {
   }
 };
 
+/// The coupler of the whole grid: nothing to add from other ranks.
+struct NoHalo {
+  /// Leaves the per-cell values (`components` per cell) as they are; returns `rows`.
+  int sum(std::vector<double>&, int /*components*/, int rows) const { return rows; }
+};
+
 /// The exchange between a fluid and a grain system over one coupling interval: samples the
 /// fluid at the grains, evaluates the forces, gives the DEM step its External hook, and
 /// (two-way) spreads the returned momentum into a FaceSource.
 /// \tparam Policy a coupling policy (OneWay<...> or TwoWay<...>)
 /// \tparam Fluid the fluid solver (a fluid::ChannelFlow<...>)
 /// \tparam Grains the grain system (a dem::System<...>)
-template <class Policy, class Fluid, class Grains>
+/// \tparam Halo NoHalo, or (slab_coupler.hpp) the sum over the halo planes of a z slab
+template <class Policy, class Fluid, class Grains, class Halo = NoHalo>
 class Coupler {
   using Forces = typename Policy::forces_type;
   using Grid = typename Fluid::grid_type;
@@ -82,10 +90,14 @@ class Coupler {
       two_way || Forces::template needs<field::VoidFraction> || volume_averaged_fluid<Fluid>;
 
  public:
+  /// True when the interval ends with a momentum source for the fluid (source()).
+  static constexpr bool returns_momentum = two_way;
   /// Validates the policy (lesdem::Error on a bad parameter) and sizes the fields for the
-  /// fluid's grid; `grains` gives gravity.
-  Coupler(const Policy& policy, const Fluid& fluid, const Grains& grains)
-      : policy_(policy), grid_(fluid.grid()), sampler_(fluid.grid(), grains.gravity()), cells_(fluid.grid()) {
+  /// fluid's grid; `grains` gives gravity. `halo` and `z_origin` (m: where the fluid's grid
+  /// starts along z) place a slab's extended grid (slab_coupler.hpp).
+  Coupler(const Policy& policy, const Fluid& fluid, const Grains& grains, Halo halo = {}, double z_origin = 0.0)
+      : policy_(policy), grid_(fluid.grid()), sampler_(fluid.grid(), grains.gravity()), cells_(fluid.grid()),
+        halo_(std::move(halo)), z_origin_(z_origin) {
     require_in_range("coupling.min_void_fraction", policy.min_void_fraction, 0.0, 1.0, {false, false});
     if (policy.drag_response != DragResponse::parcel && policy.drag_response != DragResponse::held)
       throw Error("coupling.drag_response", std::to_string(static_cast<int>(policy.drag_response)), "parcel (0), held (1)");
@@ -111,7 +123,7 @@ class Coupler {
     interval_ = dt;
     const double half = 0.5 * dt_dem;  // the DEM's half kick
     auto& p = grains.particles();
-    const std::size_t n = p.size();
+    const std::size_t n = grains.size();  // over slabs: the rank's own grains (its ghosts follow them in p)
     const auto* x = p.template data<dem::field::Position>();
     const auto* r = p.template data<dem::field::Radius>();
     // Derived fluid fields are needed only up to the highest grain (+ the stencil).
@@ -127,10 +139,11 @@ class Coupler {
     if (dmax > lmin)
       throw Error("coupling: largest grain diameter", lesdem::detail::to_text(dmax),
                   "<= the smallest domain length (" + lesdem::detail::to_text(lmin) + " m)");
-    auto pos = [&](std::size_t i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]); };
+    auto pos = [&](std::size_t i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2] - z_origin_); };
     if constexpr (need_eps) {
       weights_.build(policy_.void_fraction, grid_, n, pos, [&](std::size_t i) { return r[i]; });
-      eps_.update(grid_, weights_, [&](std::size_t i) { return 4.18879020478639098 * r[i] * r[i] * r[i]; });
+      eps_.update(grid_, weights_, [&](std::size_t i) { return 4.18879020478639098 * r[i] * r[i] * r[i]; },
+                  [&](std::vector<double>& solid, int rows) { return halo_.sum(solid, 1, rows); });
     }
     gid_.resize(n), force_.resize(n), drag_.resize(n), g_.resize(n);
     const auto* v = p.template data<dem::field::Velocity>();
@@ -203,7 +216,7 @@ class Coupler {
   /// global ids check that the bookkeeping agrees, and grains that left keep their impulse.
   void after_substep(const Grains& grains) {
     const auto& p = grains.particles();
-    const std::size_t n = p.size();
+    const std::size_t n = grains.size();
     if (!grains.reordered()) {
       if (n != gid_.size())
         throw Error("coupling: grains in the DEM", std::to_string(n), std::to_string(gid_.size()) + " (none added or removed outside a step)");
@@ -249,6 +262,8 @@ class Coupler {
       }
       weights_.template scatter<3>(cell_momentum_, cells_.size(),
                                    [&](std::size_t row, int d) { return row_momentum_[3 * row + d]; }, &momentum_rows_);
+      momentum_band_ = std::max(weights_.rows(), halo_.sum(cell_momentum_, 3, weights_.rows()));
+      momentum_rows_ = momentum_band_;  // the rows the next scatter resets
       to_faces(fluid.properties().density);
     }
   }
@@ -325,7 +340,7 @@ class Coupler {
     const double scale = -1.0 / (rho * interval_);  // fluid gets minus the grains' momentum
     const double dx = grid_.dx(), dz = grid_.dz();
     // Face rows j <= band rows can be non-zero (the v faces on the band's top).
-    const int rows = std::min(weights_.rows(), ny) + 1;
+    const int rows = std::min(momentum_band_, ny) + 1;
     const int top = std::min(std::max(rows, face_rows_), ny + 1);
     face_rows_ = rows;
     source_.rows = rows;
@@ -366,6 +381,9 @@ class Coupler {
   std::vector<Departed> departed_;
   std::vector<double> row_momentum_, cell_momentum_;
   int momentum_rows_ = 0, face_rows_ = 0;  // band rows written last interval (GrainWeights::scatter)
+  int momentum_band_ = 0;                  // rows of this interval's cell momentum (every rank's over slabs)
+  [[no_unique_address]] Halo halo_;
+  double z_origin_ = 0.0;
   FaceSource source_;
   double interval_ = 0, last_dt_ = 0, eps_interval_ = 0;
 };

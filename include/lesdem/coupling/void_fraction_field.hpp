@@ -43,6 +43,13 @@ struct VoidFractionField {
   /// is empty.
   template <class Grid, class VolumeOf>
   void update(const Grid& grid, GrainWeights& w, VolumeOf&& volume) {
+    update(grid, w, volume, [](std::vector<double>&, int rows) { return rows; });
+  }
+  /// The same with `summed(solid, rows)` called between the spreading and eps: over z slabs
+  /// it adds the neighbours' shares in this rank's halo planes (and copies the owners' sums
+  /// back), returning the rows any rank wrote.
+  template <class Grid, class VolumeOf, class Summed>
+  void update(const Grid& grid, GrainWeights& w, VolumeOf&& volume, Summed&& summed) {
     const CellIndex id(grid);
     const auto ncells = static_cast<std::size_t>(id.size());
     if (eps.size() != ncells || fluid_per_solid.size() != ncells || solid.size() != ncells) {
@@ -53,8 +60,9 @@ struct VoidFractionField {
     }
     int solid_rows = band_rows;
     w.scatter<1>(solid, id.size(), [&](std::size_t g, int) { return volume(g); }, &solid_rows);
-    const int rows = std::min(std::max(w.rows(), band_rows), id.ny);
-    band_rows = w.rows();
+    const int written = std::max(w.rows(), summed(solid, w.rows()));
+    const int rows = std::min(std::max(written, band_rows), id.ny);
+    band_rows = written;
     const double dx = grid.dx(), dz = grid.dz();
     clamped_volume = parallel_reduce("lesdem::coupling::eps", 0, id.nz, 0.0, [&](std::ptrdiff_t k) {
       double clamped = 0.0;

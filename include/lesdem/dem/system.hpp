@@ -130,6 +130,25 @@ class System {
   const GrainSlab& slab() const { return slab_; }
   /// Ghost grains stored after the owned ones (0 on one rank).
   std::size_t ghost_count() const { return p_.size() - owned(); }
+  /// Over z slabs: with `on`, neighbour rebuilds keep every rank's grains where they are
+  /// (no migration; the ghost width grows by the farthest a grain has gone past its slab)
+  /// until migrate_now(), so that storage indices change only at the end of a step, as on
+  /// one rank: a coupling interval's per-grain state stays valid. Collective. No effect on one rank.
+  void defer_migration(bool on) { defer_migration_ = on; }
+  /// Over z slabs: migrates now (a rebuild) if any grain of any rank lies outside its slab;
+  /// then reordered() and permutation() tell the new order. Collective; nothing on one rank.
+  void migrate_now() {
+    if (!split_) return;
+    std::int64_t outside = 0;
+    const double* x = p_.template data<field::Position>();
+    for (std::size_t i = 0; i < n_own_ && !outside; ++i) outside = !slab_.owns(x[3 * i + 2]);
+    if (comm_.max(outside) == 0) return;
+    reordered_ = false;
+    const bool held = defer_migration_;
+    defer_migration_ = false;
+    rebuild(nullptr);
+    defer_migration_ = held;
+  }
   double time() const { return time_; }                   ///< simulated time, s
   long long steps() const { return steps_; }              ///< steps taken
   const Contact& law() const { return law_; }             ///< the validated contact law
@@ -610,10 +629,19 @@ class System {
     if (skin_ <= 0.0) skin_ = cfg_.skin > 0.0 ? cfg_.skin : 0.4 * rmax;
     double* x = p_.template data<field::Position>();
     wrap_periodic(slab_domain_, x, n_own_, loops());  // x and y; z is the migration's
-    for (std::size_t i = 0; i < n_own_; ++i) x[3 * i + 2] = wrapped_z(x[3 * i + 2], slab_.lz);
+    // Deferred: the grains stay (z unwrapped, continuous past the span's ends), and the
+    // ghosts reach as far past the faces as the farthest grain has gone.
+    double excursion = 0.0;
+    if (defer_migration_) {
+      for (std::size_t i = 0; i < n_own_; ++i)
+        excursion = std::max({excursion, slab_.z_lo - x[3 * i + 2], x[3 * i + 2] - slab_.z_hi});
+      excursion = comm_.max(excursion);
+    } else {
+      for (std::size_t i = 0; i < n_own_; ++i) x[3 * i + 2] = wrapped_z(x[3 * i + 2], slab_.lz);
+    }
     // The leaving grains' contact histories, to the slab each enters.
     std::vector<double> hist_down, hist_up;
-    if constexpr (has_history) {
+    if constexpr (has_history) if (!defer_migration_) {
       std::unordered_map<std::uint64_t, int> leaving;
       for (std::size_t i = 0; i < n_own_; ++i)
         if (const int side = side_of(slab_, x[3 * i + 2]); side != 0) leaving.emplace(p_.template get<field::GlobalId>(i), side);
@@ -628,19 +656,19 @@ class System {
       wall_rows.resize(wall_hist_.size() * hd);
       if (!wall_rows.empty()) std::memcpy(wall_rows.data(), static_cast<const void*>(wall_hist_.data()), wall_rows.size() * sizeof(double));
     }
-    migrate(p_, slab_, comm_, GrainRows{has_history ? &wall_rows : nullptr, nw * hd});
+    if (!defer_migration_) migrate(p_, slab_, comm_, GrainRows{has_history ? &wall_rows : nullptr, nw * hd});
     n_own_ = p_.size();
     if constexpr (has_history) {
       wall_hist_.resize(n_own_ * nw);
       if (!wall_rows.empty()) std::memcpy(static_cast<void*>(wall_hist_.data()), wall_rows.data(), wall_rows.size() * sizeof(double));
     }
     [[maybe_unused]] ArrivedHistories<history_type> arrived;
-    if constexpr (has_history) {
+    if constexpr (has_history) if (!defer_migration_) {
       auto [from_prev, from_next] = detail::swap_with_neighbours(slab_, comm_, hist_down, hist_up, 400);
       arrived.add(from_prev);
       arrived.add(from_next);
     }
-    ghost_plan_ = exchange_ghosts(p_, slab_, 2.0 * rmax + skin_, comm_, ghost_scratch_);
+    ghost_plan_ = exchange_ghosts(p_, slab_, 2.0 * rmax + skin_ + excursion, comm_, ghost_scratch_);
     p_.append(ghost_scratch_);
     const std::size_t n = p_.size();
     x = p_.template data<field::Position>();
@@ -689,14 +717,17 @@ class System {
     x_ref_.assign(x, x + 3 * n_own_);
     list_gids_.assign(p_.template data<field::GlobalId>(), p_.template data<field::GlobalId>() + n);
     list_owned_ = n_own_;
-    // The storage order changed: each grain's index before the step (composed with an earlier
-    // rebuild of the same step), or none for a grain that arrived.
-    std::vector<std::size_t> perm(n_own_, OldIndex::none);
-    for (std::size_t i = 0; i < n_own_; ++i)
-      if (const auto it = before.find(p_.template get<field::GlobalId>(i)); it != before.end())
-        perm[i] = reordered_ ? (it->second == OldIndex::none ? OldIndex::none : perm_[it->second]) : it->second;
-    perm_ = std::move(perm);
-    reordered_ = true;
+    // The storage order changed (a migration or end_of_step's removal and re-sort): each
+    // grain's index before the step (composed with an earlier rebuild of the same step), or
+    // none for a grain that arrived. A deferred rebuild keeps the order.
+    if (!defer_migration_ || new_to_old) {
+      std::vector<std::size_t> perm(n_own_, OldIndex::none);
+      for (std::size_t i = 0; i < n_own_; ++i)
+        if (const auto it = before.find(p_.template get<field::GlobalId>(i)); it != before.end())
+          perm[i] = reordered_ ? (it->second == OldIndex::none ? OldIndex::none : perm_[it->second]) : it->second;
+      perm_ = std::move(perm);
+      reordered_ = true;
+    }
     list_valid_ = true;
     ++rebuilds_;
     rebuild_seconds_ += wall_seconds() - t0;
@@ -745,6 +776,7 @@ class System {
   GrainSlab slab_{};
   Domain slab_domain_{};                  // the domain without the z images (ghosts instead)
   bool distributed_ = false, split_ = false;  // more than one rank; more than one holds grains
+  bool defer_migration_ = false;          // rebuilds keep the owned grains (until migrate_now)
   std::size_t n_own_ = 0;                 // grains owned (split): [0, n_own_) of p_, ghosts after
   GhostPlan ghost_plan_;
   particles_type ghost_scratch_;

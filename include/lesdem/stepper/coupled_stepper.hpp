@@ -20,6 +20,8 @@
 #include "lesdem/core/type_name.hpp"
 #include "lesdem/coupling/coupler.hpp"
 #include "lesdem/coupling/coupling.hpp"
+#include "lesdem/coupling/slab_coupler.hpp"
+#include "lesdem/parallel/serial.hpp"
 
 namespace lesdem {
 
@@ -38,9 +40,23 @@ struct StepperConfig {
 
 namespace detail {
 struct EmptyPart {};
+// A fluid on a communicator other than parallel::Serial runs in z slabs.
+template <class Fluid>
+constexpr bool runs_in_slabs() {
+  if constexpr (requires { typename Fluid::comm_type; }) return !std::is_same_v<typename Fluid::comm_type, parallel::Serial>;
+  else return false;
+}
+// Over slabs the grains take the fluid's communicator.
+template <class Fluid, class Grains>
+constexpr bool same_comm() {
+  if constexpr (runs_in_slabs<Fluid>() && requires { typename Grains::comm_type; })
+    return std::is_same_v<typename Fluid::comm_type, typename Grains::comm_type>;
+  else
+    return !runs_in_slabs<Fluid>() || std::is_same_v<Grains, NoGrains>;
+}
 template <class Coupling, class Fluid, class Grains>
 struct engine_of {
-  using type = coupling::Coupler<Coupling, Fluid, Grains>;
+  using type = std::conditional_t<runs_in_slabs<Fluid>(), coupling::SlabCoupler<Coupling, Fluid, Grains>, coupling::Coupler<Coupling, Fluid, Grains>>;
 };
 template <class Fluid, class Grains>
 struct engine_of<NoCoupling, Fluid, Grains> {
@@ -111,8 +127,14 @@ class CoupledStepper {
   using fluid_type = Fluid;        ///< the fluid part
   using grains_type = Grains;      ///< the grain part
   using coupling_type = Coupling;  ///< the coupling policy
-  /// coupling::Coupler<Coupling, Fluid, Grains>, or an empty placeholder with NoCoupling.
+  /// coupling::Coupler<Coupling, Fluid, Grains> (coupling::SlabCoupler for a fluid over MPI
+  /// z slabs), or an empty placeholder with NoCoupling.
   using engine_type = typename detail::engine_of<Coupling, Fluid, Grains>::type;
+  /// True when the fluid (and so the grains and the coupling) run in z slabs over MPI ranks.
+  static constexpr bool in_slabs = has_fluid && detail::runs_in_slabs<Fluid>();
+  static_assert(detail::same_comm<Fluid, Grains>(),
+                "lesdem::CoupledStepper<Fluid, Grains, ...>: over MPI the fluid and the grains take the same Comm "
+                "(dem::System<..., Comm> and fluid::ChannelFlow<..., Comm>)");
 
   /// The same scene with one policy changed: `Barchan::with_contact<LinearSpringDashpot>`,
   /// `Barchan::with_sgs<fluid::sgs::Smagorinsky>`, `Barchan::with_coupling<OneWay<...>>`.
@@ -151,6 +173,8 @@ class CoupledStepper {
         throw Error("stepper.fluid_dt / dem_dt (sub-cycling ratio)", lesdem::detail::to_text(cfg_.fluid_dt / cfg_.dem_dt), ">= 1");
     if constexpr (has_fluid && has_grains)
       if (cfg_.fluid_dt > 0) require_substeps(cfg_.fluid_dt);
+    // Over slabs a grain changes rank only between intervals (the coupler's per-grain state).
+    if constexpr (in_slabs && has_coupling) grains_.defer_migration(true);
   }
   CoupledStepper(const CoupledStepper&) = delete;  // the engine refers to its parts
   CoupledStepper& operator=(const CoupledStepper&) = delete;
@@ -202,6 +226,7 @@ class CoupledStepper {
       if constexpr (has_coupling) {
         {
           auto s = timers_.scope("coupling");
+          if constexpr (in_slabs) grains_.migrate_now();
           engine_.begin(fluid_, grains_, dt, cfg_.dem_dt);
           // volume-averaged fluid: it displaces the grains' volume during this step
           if constexpr (coupling::volume_averaged_fluid<Fluid>)

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// One coupled interval of the barchan scene over z slabs, timed: bench/coupling's
+// BM_barchan_interval scene (presets::PaperBarchan's policies on parallel::Mpi: the fluid,
+// the grains and the coupling all in the fluid's z slabs), built by every rank alike. It
+// steps --warm-up untimed intervals, then times --intervals, and rank 0 prints one JSON
+// line with the slowest rank's time per interval and its phase split (fluid, DEM,
+// coupling), the grains per rank and the rebuilds. The state differs from a run's as
+// bench/coupling/barchan_bench_scene.hpp says. Run under mpirun by scripts/scaling;
+// `--case reduced --warm-up 1 --intervals 1` is its smoke test (ctest mpi.scaling_barchan).
+//   [mpirun -np R] lesdem_scaling_barchan [--case reduced|paper] [--warm-up W] [--intervals N]
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <mpi.h>
+
+#include "lesdem/core/parallel.hpp"
+#include "lesdem/core/timer.hpp"
+#include "lesdem/parallel.hpp"
+#include "lesdem/presets.hpp"
+
+#include "../coupling/barchan_bench_scene.hpp"
+
+namespace ld = lesdem;
+using Comm = ld::parallel::Mpi;
+using Serial = ld::presets::PaperBarchan;
+using Fluid = ld::fluid::ChannelFlow<Serial::fluid_type::grid_type, ld::fluid::sgs::Wale, ld::fluid::forcing::ConstantFlowRate,
+                                     ld::fluid::time::LowStorageRK3<ld::fluid::time::ExplicitDiffusion>, ld::fluid::poisson::DefaultFft,
+                                     ld::fluid::equations::Incompressible, Comm>;
+using Grains = ld::dem::System<ld::dem::contact::HertzMindlin, ld::dem::rolling::ConstantTorque, ld::dem::rotation::Free, Comm>;
+using Scene = ld::CoupledStepper<Fluid, Grains, Serial::coupling_type>;
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int status = 0;
+  try {
+    std::string which = "reduced";
+    int warm_up = -1, intervals = -1;
+    for (int a = 1; a + 1 < argc; a += 2) {
+      const std::string k = argv[a];
+      if (k == "--case") which = argv[a + 1];
+      else if (k == "--warm-up") warm_up = std::atoi(argv[a + 1]);
+      else if (k == "--intervals") intervals = std::atoi(argv[a + 1]);
+      else throw ld::Error("lesdem_scaling_barchan option", k, "--case, --warm-up, --intervals");
+    }
+    if (which != "reduced" && which != "paper") throw ld::Error("lesdem_scaling_barchan --case", which, "reduced or paper");
+    const ld::bench::BarchanCase& c = which == "paper" ? ld::bench::paper : ld::bench::reduced;
+    if (warm_up < 0) warm_up = which == "paper" ? 4 : 20;  // bench/coupling's
+    if (intervals < 0) intervals = which == "paper" ? 10 : 40;
+    ld::require_at_least("lesdem_scaling_barchan --intervals", intervals, 1);
+    const Comm comm;
+    Scene sim(ld::bench::barchan_fluid<Fluid>(c, comm), ld::bench::barchan_grains<Grains>(c, comm, c.nz), Serial::coupling_type{},
+              ld::bench::barchan_stepper_config());
+    for (int k = 0; k < warm_up; ++k) sim.step();
+    sim.timers().reset();
+    const long long rebuilds0 = sim.grains().rebuild_count();
+    comm.barrier();
+    const double t0 = ld::wall_seconds(), sim0 = sim.time();
+    for (int k = 0; k < intervals; ++k) sim.step();
+    const double mine = ld::wall_seconds() - t0, simulated = sim.time() - sim0;
+    const double slowest = comm.max(mine);
+    const auto& t = sim.timers();
+    const double fluid = comm.max(t.seconds("fluid")), dem = comm.max(t.seconds("dem")), coupling = comm.max(t.seconds("coupling"));
+    const auto owned = static_cast<std::int64_t>(sim.grains().size());
+    const std::int64_t total = comm.sum(owned), most = comm.max(owned);
+    if (comm.rank() == 0)
+      std::printf("{\"case\": \"%s\", \"grains\": %lld, \"ranks\": %d, \"threads\": %d, \"intervals\": %d, \"ms_per_interval\": %.6g, "
+                  "\"wall_s_per_simulated_s\": %.6g, \"fluid_ms\": %.6g, \"dem_ms\": %.6g, \"coupling_ms\": %.6g, "
+                  "\"most_grains_per_rank\": %lld, \"rebuilds_per_interval\": %.4g}\n",
+                  which.c_str(), static_cast<long long>(total), comm.size(), ld::max_threads(), intervals, 1e3 * slowest / intervals,
+                  slowest / simulated, 1e3 * fluid / intervals, 1e3 * dem / intervals, 1e3 * coupling / intervals,
+                  static_cast<long long>(most), static_cast<double>(sim.grains().rebuild_count() - rebuilds0) / intervals);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lesdem_scaling_barchan: %s\n", e.what());
+    status = 1;
+  }
+  MPI_Finalize();
+  return status;
+}
