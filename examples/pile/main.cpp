@@ -5,6 +5,7 @@
 // rolling-resistance torque) and settle the pile; `bench` builds LIGGGHTS' settled
 // 40,000-grain periodic bed (../shared/peers/liggghts-bed) and times 10,000 steps.
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lesdem/core/parallel.hpp"
@@ -22,7 +24,11 @@
 #include "lesdem/io/command_line.hpp"
 #include "lesdem/io/csv.hpp"
 #include "lesdem/io/json.hpp"
+#include "lesdem/parallel.hpp"
 #include "example_support.hpp"
+#if defined(LESDEM_HAS_MPI)
+#include <mpi.h>
+#endif
 #if __has_include("lesdem/io/vtk.hpp")
 #include "lesdem/io/vtk.hpp"
 #define LESDEM_PILE_HAS_VTK 1
@@ -244,8 +250,14 @@ int run_pile(const io::CommandLine& cl, bool paper) {
 /// LIGGGHTS' bench (in.settle + in.time): 40,000 grains in 0.03 x 0.05 x 0.03 m, periodic
 /// x and z, floor and lid, inserted at random in 0.3 mm < y < 12.3 mm with v = (0, -0.05, 0),
 /// 2000 timed "fall" steps, settled in chunks of 5000 steps until KE < 2e-9 J, then 10,000
-/// timed steps of the settled bed.
-int run_bench(const io::CommandLine& cl) {
+/// timed steps of the settled bed. Comm: parallel::Serial, or parallel::Mpi under mpirun with
+/// more than one rank (an MPI build): the bed in equal z slabs, as LIGGGHTS runs it over
+/// ranks; the rates count every rank's grains against the slowest rank's time, rank 0
+/// writes the summary, and the bed's VTK is not written (a split bed).
+template <class Comm = lesdem::parallel::Serial>
+int run_bench(const io::CommandLine& cl, Comm comm = {}) {
+  constexpr bool distributed = !std::is_same_v<Comm, lesdem::parallel::Serial>;
+  const bool root = comm.rank() == 0;
   // 1,000 grains (a 4.7 mm square bed) to a million.
   const auto n = static_cast<std::size_t>(cl.get_int("grains", 40000, 1000, 1'000'000));
   const auto nsteps = cl.get_int("steps", 10000LL, 1LL, 1'000'000'000LL);
@@ -268,13 +280,16 @@ int run_bench(const io::CommandLine& cl) {
   cl.check_all_used();
   dem::contact::HertzMindlin law;  // E 5 MPa, nu 0.45, e 0.1, mu 0.6 (in.common)
   law.restitution_model = dem::RestitutionModel::liggghts;  // the same damping and attraction as LIGGGHTS
-  using Grains = dem::System<dem::contact::HertzMindlin>;
+  using Grains = dem::System<dem::contact::HertzMindlin, dem::rolling::None, dem::rotation::Free, Comm>;
   dem::SystemConfig cfg;
   cfg.domain.hi = Vec3(lx, ly, lz);
   cfg.domain.periodic = {true, false, true};
   cfg.walls = {dem::PlaneWall::floor(0.0), dem::PlaneWall::lid(ly)};
   cfg.skin = 1e-4;  // neighbor 0.0001 bin
-  Grains s(law, cfg);
+  Grains s(law, cfg, {}, comm);
+  // Every rank's grains, and the slowest rank's seconds (a rate over ranks).
+  auto all_grains = [&] { return static_cast<double>(comm.sum(static_cast<std::int64_t>(s.size()))); };
+  auto slowest = [&](double seconds) { return comm.max(seconds); };
   const auto g = dem::insertion::random_fill(dem::insertion::Box{Vec3(0, 0.0003, 0), Vec3(lx, 0.0123, lz)}, n,
                                              dem::insertion::Diameters{0.5e-3, 0.5e-3}, 32452867, {}, 100000);
   for (const auto& q : g) s.add_grain(q.centre, q.radius, 2500.0, Vec3(0, -0.05, 0));
@@ -282,24 +297,27 @@ int run_bench(const io::CommandLine& cl) {
   s.step(dt);  // LIGGGHTS: run 1 (insertion)
   double t = lesdem::wall_seconds();
   for (long long k = 0; k < nfall; ++k) s.step(dt);
-  const double fall_rate = static_cast<double>(nfall) * static_cast<double>(s.size()) / (lesdem::wall_seconds() - t);
+  const double fall_rate = static_cast<double>(nfall) * all_grains() / slowest(lesdem::wall_seconds() - t);
   long long settle_steps = 0;
   for (int chunk = 1; chunk <= 12; ++chunk) {
     for (int k = 0; k < 5000; ++k) s.step(dt);
     settle_steps += 5000;
-    if (!cl.quiet()) std::fprintf(stderr, "SETTLE chunk %d ke = %.3g\n", chunk, s.kinetic_energy());
-    if (s.kinetic_energy() < 2e-9 * static_cast<double>(n) / 40000.0) break;
+    const double ke = s.kinetic_energy();  // every rank's (collective)
+    if (!cl.quiet() && root) std::fprintf(stderr, "SETTLE chunk %d ke = %.3g\n", chunk, ke);
+    if (ke < 2e-9 * static_cast<double>(n) / 40000.0) break;
   }
   auto bed_stats = [&]() {
     const auto& p = s.particles();
     double ytop = 0;
     std::size_t slab = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const double y = p.get<dem::field::Position>(i).y();
+      const double y = p.template get<dem::field::Position>(i).y();
       ytop = std::max(ytop, y);
       slab += y > 0.001 && y < 0.003;
     }
-    return std::pair{ytop, static_cast<double>(slab) * (std::numbers::pi / 6 * 0.5e-3 * 0.5e-3 * 0.5e-3) / (lx * lz * 0.002)};
+    ytop = comm.max(ytop);
+    const auto in_slab = static_cast<double>(comm.sum(static_cast<std::int64_t>(slab)));
+    return std::pair{ytop, in_slab * (std::numbers::pi / 6 * 0.5e-3 * 0.5e-3 * 0.5e-3) / (lx * lz * 0.002)};
   };
   const auto [ytop, phi] = bed_stats();
   io::JsonObject per_threads;
@@ -310,45 +328,69 @@ int run_bench(const io::CommandLine& cl) {
     t = lesdem::wall_seconds();
     const std::clock_t c0 = std::clock();
     for (long long k = 0; k < nsteps; ++k) s.step(dt);
-    secs = lesdem::wall_seconds() - t;
-    cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;  // all threads
-    rate = static_cast<double>(nsteps) * static_cast<double>(s.size()) / secs;
+    secs = slowest(lesdem::wall_seconds() - t);
+    cpu = comm.sum(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);  // all threads of all ranks
+    rate = static_cast<double>(nsteps) * all_grains() / secs;
     threads_used = nt;
     per_threads.set(std::to_string(nt), rate);
-    if (!cl.quiet()) std::fprintf(stderr, "dense phase, %d thread(s): %.4g particle-steps/s (wall %.3g s, cpu %.3g s)\n", nt, rate, secs, cpu);
+    if (!cl.quiet() && root) std::fprintf(stderr, "dense phase, %d thread(s): %.4g particle-steps/s (wall %.3g s, cpu %.3g s)\n", nt, rate, secs, cpu);
   }
+  const double grains_total = all_grains(), contacts = static_cast<double>(comm.sum(static_cast<std::int64_t>(s.contact_count())));
+  const double ke_end = s.kinetic_energy();
+  if (!root) return 0;
   const fs::path out = cl.out();
   fs::create_directories(out);
   bool vtk = false;
-  write_grains(out, s, "bed", vtk);
+  if constexpr (!distributed) write_grains(out, s, "bed", vtk);
   io::JsonObject j;
-  j.set("preset", "bench").set("grains", s.size()).set("steps", static_cast<long long>(nsteps))
+  j.set("preset", "bench").set("grains", static_cast<long long>(grains_total)).set("ranks", comm.size()).set("steps", static_cast<long long>(nsteps))
       .set("threads", threads_used).set("wall_seconds", secs).set("particle_steps_per_second", rate)
-      .set("particle_steps_per_second_by_threads", per_threads).set("cpu_seconds", cpu).set("particle_steps_per_cpu_second", static_cast<double>(nsteps) * static_cast<double>(s.size()) / cpu)
+      .set("particle_steps_per_second_by_threads", per_threads).set("cpu_seconds", cpu).set("particle_steps_per_cpu_second", static_cast<double>(nsteps) * grains_total / cpu)
       .set("fall_steps", static_cast<long long>(nfall)).set("fall_particle_steps_per_second", fall_rate)
       .set("settle_steps", settle_steps).set("bed_ytop_m", ytop).set("solid_fraction_1_3mm", phi)
-      .set("contacts_per_grain", static_cast<double>(s.contact_count()) / static_cast<double>(s.size()))
-      .set("neighbour_rebuilds", static_cast<long long>(s.rebuild_count())).set("kinetic_energy_J", s.kinetic_energy())
+      .set("contacts_per_grain", contacts / grains_total)  // over ranks a pair across a slab face counts twice
+      .set("neighbour_rebuilds", static_cast<long long>(s.rebuild_count())).set("kinetic_energy_J", ke_end)
       .set("dt", dt).set("box_m", std::vector<double>{lx, ly, lz});
   io::write_text_atomically(out / "summary.json", j.str() + "\n");
   if (!cl.quiet())
-    std::printf("bench: %zu grains, %lld steps on %d threads: %.4g particle-steps/s (fall phase %.4g); bed top %.4g m, phi %.3f\n",
-                s.size(), static_cast<long long>(nsteps), threads_used, rate, fall_rate, ytop, phi);
+    std::printf("bench: %.0f grains, %lld steps on %d rank(s) x %d threads: %.4g particle-steps/s (fall phase %.4g); bed top %.4g m, phi %.3f\n",
+                grains_total, static_cast<long long>(nsteps), comm.size(), threads_used, rate, fall_rate, ytop, phi);
   return 0;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_main(int argc, char** argv) {
   return lesdem::examples::example_main(
       argc, argv, "smoke", "out/pile", "lesdem-pile: pour a pile of grains in still water, or time LIGGGHTS' settled bed",
       {{"smoke", "300 grains poured in still water (seconds; run by the tests)"},
        {"paper", "the paper's 40,000-grain pile (R ~ 25 mm), buoyant weight + drag + rolling resistance"},
        {"bench", "LIGGGHTS' 40,000-grain settled periodic bed, 10,000 timed steps"}},
       "", [](const io::CommandLine& cl) {
+#if defined(LESDEM_HAS_MPI)
+        const lesdem::parallel::Mpi world;
+        if (world.size() > 1) {
+          if (cl.preset() == "bench") return run_bench(cl, world);
+          throw lesdem::Error("--preset under mpirun (" + std::to_string(world.size()) + " ranks)", cl.preset(), "bench (the pour runs on one rank)");
+        }
+#endif
         if (cl.preset() == "smoke") return run_pile(cl, false);
         if (cl.preset() == "paper") return run_pile(cl, true);
         if (cl.preset() == "bench") return run_bench(cl);
         throw lesdem::Error("--preset", cl.preset(), "smoke, paper or bench");
       });
+}
+
+// An MPI build starts MPI around the run (under mpirun or as a singleton); the exit status
+// is the worst over the ranks.
+int main(int argc, char** argv) {
+#if defined(LESDEM_HAS_MPI)
+  MPI_Init(&argc, &argv);
+  int status = run_main(argc, argv), worst = 0;
+  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return worst;
+#else
+  return run_main(argc, argv);
+#endif
 }

@@ -21,3 +21,11 @@ if(TARGET lesdem-channel)
                    ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
   set_tests_properties(mpi.channel_example PROPERTIES LABELS mpi TIMEOUT 600)
 endif()
+
+# lesdem-pile's settled-bed benchmark under mpirun: the same bed at 1, 2 and 4 ranks.
+if(TARGET lesdem-pile)
+  add_test(NAME mpi.pile_example
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/check_pile_ranks.sh $<TARGET_FILE:lesdem-pile>
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
+  set_tests_properties(mpi.pile_example PROPERTIES LABELS mpi TIMEOUT 600)
+endif()
