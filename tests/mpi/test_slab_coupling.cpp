@@ -15,17 +15,22 @@
 // (CoupledStepper on parallel::Mpi: the grains migrate only between intervals) after 6
 // intervals of 215 sub-steps: grain positions within 1.3e-16 m, velocities 2.9e-13 and the
 // fluid's u 1.2e-15 relative. A grain whose kernel leaves the halo is refused on every rank.
+// A restart of the coupled scene from per-rank checkpoints continues bit for bit.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/coupling/slab_coupler.hpp"
+#include "lesdem/io/checkpoint.hpp"
 #include "lesdem/presets.hpp"
 #include "lesdem/parallel.hpp"
 
@@ -212,4 +217,40 @@ TEST_CASE("coupling over z slabs: the coupled scene steps as the serial one", "[
   CHECK(dx < 1e-12);
   CHECK(dv < 1e-9);
   CHECK(du < 1e-11);
+}
+
+TEST_CASE("coupling over z slabs: the coupled scene restarts from per-rank checkpoints bit for bit", "[mpi][coupling][slab]") {
+  const parallel::Mpi comm;
+  const Geo g(lx, ly, lz, 16, 16, 12, grid::GeometricStretching{2.0});
+  const fluid::FluidProperties props{1000.0, 1e-6};
+  using Slabs = CoupledStepper<Flow<parallel::Mpi>, Grains<parallel::Mpi>, Policy>;
+  StepperConfig cfg;
+  cfg.dem_dt = 1.5e-5;
+  auto make = [&] { return std::make_unique<Slabs>([&] { return Flow<parallel::Mpi>(g, props, {}, {}, {}, comm); }, [&] { return bed(comm, 12); }, Policy{}, cfg); };
+  auto a = make();
+  a->fluid().set_turbulent(0.2, 0.012, 0.2, 4242);
+  for (int n = 0; n < 3; ++n) a->step();
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("lesdem_slab_coupled.rank" + std::to_string(comm.rank()) + "of" + std::to_string(comm.size()) + ".ckpt");
+  {
+    io::CheckpointWriter w;
+    a->save(w);
+    w.write(path);
+  }
+  for (int n = 0; n < 3; ++n) a->step();
+  auto b = make();
+  b->load(io::CheckpointReader(path));
+  for (int n = 0; n < 3; ++n) b->step();
+  CHECK(b->time() == a->time());
+  auto bits = [](const Slabs& s) {
+    std::vector<double> out;
+    const auto& p = s.grains().particles();
+    for (std::size_t i = 0; i < s.grains().size(); ++i)
+      for (int d = 0; d < 3; ++d) out.insert(out.end(), {p.get<dem::field::Position>(i)[d], p.get<dem::field::Velocity>(i)[d]});
+    const auto& u = s.fluid().u();
+    out.insert(out.end(), u.data(), u.data() + u.span().size());
+    return out;
+  };
+  CHECK(bits(*a) == bits(*b));
+  std::filesystem::remove(path);
 }
