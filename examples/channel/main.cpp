@@ -21,11 +21,9 @@
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/io/vtk.hpp"
 #include "lesdem/parallel.hpp"
-#if defined(LESDEM_HAS_MPI)
-#include <mpi.h>
-#endif
 #include "channel_dns.hpp"
 #include "example_support.hpp"
+#include "mpi_main.hpp"
 
 namespace fs = std::filesystem;
 namespace ld = lesdem;
@@ -377,16 +375,6 @@ static int run_main(int argc, char** argv) {
       });
 }
 
-// An MPI build starts MPI around the run (under mpirun or as a singleton): the flow and its
-// solver are gone before MPI_Finalize; the exit status is the worst over the ranks.
-int main(int argc, char** argv) {
-#if defined(LESDEM_HAS_MPI)
-  MPI_Init(&argc, &argv);
-  int status = run_main(argc, argv), worst = 0;
-  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return worst;
-#else
-  return run_main(argc, argv);
-#endif
-}
+
+// An MPI build starts MPI around the run (examples/common/mpi_main.hpp).
+int main(int argc, char** argv) { return lesdem::examples::mpi_main(argc, argv, run_main); }

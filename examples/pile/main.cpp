@@ -26,9 +26,7 @@
 #include "lesdem/io/json.hpp"
 #include "lesdem/parallel.hpp"
 #include "example_support.hpp"
-#if defined(LESDEM_HAS_MPI)
-#include <mpi.h>
-#endif
+#include "mpi_main.hpp"
 #if __has_include("lesdem/io/vtk.hpp")
 #include "lesdem/io/vtk.hpp"
 #define LESDEM_PILE_HAS_VTK 1
@@ -360,7 +358,7 @@ int run_bench(const io::CommandLine& cl, Comm comm = {}) {
 
 }  // namespace
 
-int run_main(int argc, char** argv) {
+static int run_main(int argc, char** argv) {
   return lesdem::examples::example_main(
       argc, argv, "smoke", "out/pile", "lesdem-pile: pour a pile of grains in still water, or time LIGGGHTS' settled bed",
       {{"smoke", "300 grains poured in still water (seconds; run by the tests)"},
@@ -381,16 +379,6 @@ int run_main(int argc, char** argv) {
       });
 }
 
-// An MPI build starts MPI around the run (under mpirun or as a singleton); the exit status
-// is the worst over the ranks.
-int main(int argc, char** argv) {
-#if defined(LESDEM_HAS_MPI)
-  MPI_Init(&argc, &argv);
-  int status = run_main(argc, argv), worst = 0;
-  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return worst;
-#else
-  return run_main(argc, argv);
-#endif
-}
+
+// An MPI build starts MPI around the run (examples/common/mpi_main.hpp).
+int main(int argc, char** argv) { return lesdem::examples::mpi_main(argc, argv, run_main); }

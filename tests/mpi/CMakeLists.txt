@@ -13,19 +13,17 @@ foreach(np IN ITEMS 1 2 4)
   set_tests_properties(mpi.ranks_${np} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
 
-# lesdem-channel itself under mpirun (the mpi preset builds the examples): summaries at 1, 2
-# and 4 ranks, a per-rank restart, a resume at another rank count refused.
-if(TARGET lesdem-channel)
-  add_test(NAME mpi.channel_example
-           COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/check_channel_ranks.sh $<TARGET_FILE:lesdem-channel>
-                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
-  set_tests_properties(mpi.channel_example PROPERTIES LABELS mpi TIMEOUT 600)
-endif()
-
-# lesdem-pile's settled-bed benchmark under mpirun: the same bed at 1, 2 and 4 ranks.
-if(TARGET lesdem-pile)
-  add_test(NAME mpi.pile_example
-           COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/check_pile_ranks.sh $<TARGET_FILE:lesdem-pile>
-                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
-  set_tests_properties(mpi.pile_example PROPERTIES LABELS mpi TIMEOUT 600)
-endif()
+# An example under mpirun, checked by its script (the mpi preset builds the examples):
+# lesdem_add_ranks_test(NAME TARGET SCRIPT) runs SCRIPT <the target's file> MPIEXEC PREFLAGS.
+function(lesdem_add_ranks_test name target script)
+  if(TARGET ${target})
+    add_test(NAME ${name}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/${script} $<TARGET_FILE:${target}> ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
+    set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 600)
+  endif()
+endfunction()
+# lesdem-channel: summaries at 1, 2 and 4 ranks, a per-rank restart, a resume at another rank
+# count refused.
+lesdem_add_ranks_test(mpi.channel_example lesdem-channel check_channel_ranks.sh)
+# lesdem-pile's settled-bed benchmark: the same bed at 1, 2 and 4 ranks.
+lesdem_add_ranks_test(mpi.pile_example lesdem-pile check_pile_ranks.sh)

@@ -250,6 +250,8 @@ struct GhostPlan {
   std::size_t from_prev = 0;      ///< ghosts received from the previous slab (stored first)
   std::size_t from_next = 0;      ///< ghosts received from the next slab (stored after them)
   std::size_t ghosts() const { return from_prev + from_next; }  ///< ghosts received
+  /// update_ghosts' buffers, kept from step to step (no allocation once grown).
+  std::vector<double> send_down = {}, send_up = {}, recv_prev = {}, recv_next = {};
 };
 
 /// Fills `ghosts` (cleared first) with copies of the neighbouring slabs' grains whose centres
@@ -294,48 +296,47 @@ GhostPlan exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, dou
 
 /// Refreshes the moving fields (position, velocity and, where stored, angular velocity) of
 /// the ghosts that `plan`'s exchange stored at [first_ghost, first_ghost + plan.ghosts()) of
-/// p, from their owners' grains [0, first_ghost) of the same plan. Collective.
+/// p, from their owners' grains [0, first_ghost) of the same plan: one sendrecv each way, of
+/// sizes both sides know from the plan, into the plan's buffers. Collective.
 template <class Comm, class... Fields>
-void update_ghosts(Particles<Fields...>& p, std::size_t first_ghost, const GhostPlan& plan, const GrainSlab& s, const Comm& comm) {
+void update_ghosts(Particles<Fields...>& p, std::size_t first_ghost, GhostPlan& plan, const GrainSlab& s, const Comm& comm) {
   static_assert(parallel::Communicator<Comm>, "lesdem::dem::update_ghosts(...): Comm must model parallel::Communicator");
   if (!s.holds() || s.holders == 1) return;
   if (first_ghost + plan.ghosts() != p.size())
     throw Error("dem::update_ghosts grains", std::to_string(p.size()), std::to_string(first_ghost + plan.ghosts()) + " (the owned grains and the plan's ghosts)");
   constexpr bool spin = Particles<Fields...>::template has<field::Omega>;
   constexpr std::size_t each = spin ? 9 : 6;
-  auto pack = [&](const std::vector<std::size_t>& sent, double shift) {
-    std::vector<double> out;
-    out.reserve(each * sent.size());
-    const double* x = p.template data<field::Position>();
-    const double* v = p.template data<field::Velocity>();
+  double* x = p.template data<field::Position>();
+  double* v = p.template data<field::Velocity>();
+  double* w = nullptr;
+  if constexpr (spin) w = p.template data<field::Omega>();
+  auto pack = [&](const std::vector<std::size_t>& sent, double shift, std::vector<double>& out) {
+    out.resize(each * sent.size());
+    double* q = out.data();
     for (std::size_t i : sent) {
-      out.insert(out.end(), {x[3 * i], x[3 * i + 1], x[3 * i + 2] + shift, v[3 * i], v[3 * i + 1], v[3 * i + 2]});
-      if constexpr (spin) {
-        const double* w = p.template data<field::Omega>();
-        out.insert(out.end(), {w[3 * i], w[3 * i + 1], w[3 * i + 2]});
-      }
+      for (int d = 0; d < 3; ++d) q[d] = x[3 * i + d], q[3 + d] = v[3 * i + d];
+      q[2] += shift;
+      if constexpr (spin)
+        for (int d = 0; d < 3; ++d) q[6 + d] = w[3 * i + d];
+      q += each;
     }
-    return out;
   };
-  auto [from_prev, from_next] = detail::swap_with_neighbours(s, comm, pack(plan.down, plan.shift_down), pack(plan.up, plan.shift_up), 300);
-  if (from_prev.size() != each * plan.from_prev || from_next.size() != each * plan.from_next)
-    throw Error("dem::update_ghosts values received", std::to_string(from_prev.size() + from_next.size()),
-                std::to_string(each * plan.ghosts()) + " (the plan's ghosts: a neighbour rebuilt without this rank)");
+  pack(plan.down, plan.shift_down, plan.send_down);
+  pack(plan.up, plan.shift_up, plan.send_up);
+  plan.recv_prev.resize(each * plan.from_prev), plan.recv_next.resize(each * plan.from_next);
+  // The previous slab's upper ghosts are sent down; what comes from the next is its down.
+  comm.sendrecv(std::span<const double>(plan.send_down), s.prev(), std::span<double>(plan.recv_next), s.next(), 300);
+  comm.sendrecv(std::span<const double>(plan.send_up), s.next(), std::span<double>(plan.recv_prev), s.prev(), 301);
   auto unpack = [&](const std::vector<double>& in, std::size_t first) {
-    double* x = p.template data<field::Position>();
-    double* v = p.template data<field::Velocity>();
-    for (std::size_t g = 0; g < in.size() / each; ++g) {
-      const std::size_t i = first + g;
-      const double* q = in.data() + each * g;
+    const double* q = in.data();
+    for (std::size_t i = first; i < first + in.size() / each; ++i, q += each) {
       for (int d = 0; d < 3; ++d) x[3 * i + d] = q[d], v[3 * i + d] = q[3 + d];
-      if constexpr (spin) {
-        double* w = p.template data<field::Omega>();
+      if constexpr (spin)
         for (int d = 0; d < 3; ++d) w[3 * i + d] = q[6 + d];
-      }
     }
   };
-  unpack(from_prev, first_ghost);
-  unpack(from_next, first_ghost + plan.from_prev);
+  unpack(plan.recv_prev, first_ghost);
+  unpack(plan.recv_next, first_ghost + plan.from_prev);
 }
 
 }  // namespace lesdem::dem
