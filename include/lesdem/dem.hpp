@@ -15,6 +15,7 @@
 #include "lesdem/dem/rolling/constant_torque.hpp"
 #include "lesdem/dem/rolling/none.hpp"
 #include "lesdem/dem/rotation.hpp"
+#include "lesdem/dem/gather_grains.hpp"
 #include "lesdem/dem/slab_exchange.hpp"
 #include "lesdem/dem/slab_histories.hpp"
 #include "lesdem/dem/system.hpp"

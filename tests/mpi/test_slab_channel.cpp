@@ -29,6 +29,7 @@
 #include "lesdem/io/channel_vtk.hpp"
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/parallel.hpp"
+#include "lesdem/stepper/watchdog.hpp"
 
 #include "mpi/slab_compare.hpp"
 
@@ -122,6 +123,21 @@ TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for b
   CHECK(resumed.steps() == run.steps());
   // A flow split over ranks is not written to VTK as if it were the whole grid.
   if (comm.size() > 1) CHECK_THROWS_AS(io::write_flow_vtr(path.string() + ".vtr", run), Error);
+}
+
+TEST_CASE("slab channel: the watchdog scans each rank's planes and stops every rank, naming the global cell", "[mpi][channel][watchdog]") {
+  const parallel::Mpi comm;
+  const Geo g(2.0, 1.0, 1.0, 8, 8, 12, grid::GeometricStretching{2.0});
+  Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Mpi> flow(g, FluidProperties{1000.0, 1e-3}, {}, {}, {}, comm);
+  flow.set_turbulent(1.0, 0.06, 0.2, 5);
+  Watchdog dog;
+  CHECK_NOTHROW(dog.check_fluid(flow, 0.0, 0.0));  // a finite field (every plane of the slab scanned, none past it)
+  // A NaN in global plane 10, held by the last rank only: every rank stops, the holder names it.
+  const ZSlab& s = flow.slab();
+  if (s.holds(10)) flow.u()(3, 2, 10 - s.k_begin) = std::nan("");
+  const std::string named = "cell (3, 2, 10)";
+  if (s.holds(10)) CHECK_THROWS_WITH(dog.check_fluid(flow, 0.0, 0.0), Catch::Contains(named));
+  else CHECK_THROWS_WITH(dog.check_fluid(flow, 0.0, 0.0), Catch::Contains("another rank"));
 }
 
 namespace {

@@ -27,6 +27,7 @@
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/dem.hpp"
+#include "lesdem/dem/gather_grains.hpp"
 #include "lesdem/io/checkpoint.hpp"
 #include "lesdem/parallel.hpp"
 
@@ -160,6 +161,37 @@ TEST_CASE("DEM over z slabs: a drifting sheared bed matches the serial System", 
   CHECK(end.v <= 1e-10);  // m/s, of 0.5 m/s
   CHECK(end.w <= 1e-6);   // rad/s, of ~100 rad/s
   CHECK(std::abs(split.kinetic_energy() - whole.kinetic_energy()) <= 1e-12 * whole.kinetic_energy());
+}
+
+TEST_CASE("DEM over z slabs: gather_grains puts every rank's grains on the root, sorted by id, bit for bit", "[mpi][dem][slab]") {
+  const parallel::Mpi comm;
+  auto whole = make<parallel::Serial>();
+  auto split = make(comm);
+  const double dt = 0.9 * whole.stable_dt();
+  for (int n = 0; n < 60; ++n) whole.step(dt), split.step(dt);  // grains have changed rank; ghosts are stored
+  if (split.slab().holders > 1) CHECK(comm.sum(static_cast<std::int64_t>(split.ghost_count())) > 0);
+  Bed<parallel::Mpi>::particles_type all;
+  gather_grains(split.particles(), split.size(), comm, all, comm.size() - 1);  // onto the last rank
+  if (comm.rank() != comm.size() - 1) {
+    CHECK(all.size() == 0);
+    return;
+  }
+  REQUIRE(all.size() == whole.size());
+  const auto& q = whole.particles();
+  double dv = 0.0;
+  bool fields_equal = true;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    REQUIRE(all.get<field::GlobalId>(k) == k);  // ids 0..799 in order, each once
+    const std::size_t i = q.find(k), own = split.particles().find(k);
+    dv = std::max(dv, (all.get<field::Velocity>(k) - q.get<field::Velocity>(i)).cwiseAbs().maxCoeff());
+    if (own < split.size())  // this rank's own grain: copied bit for bit, every field
+      fields_equal = fields_equal && all.get<field::Position>(k) == split.particles().get<field::Position>(own) &&
+                     all.get<field::Omega>(k) == split.particles().get<field::Omega>(own) &&
+                     all.get<field::Material>(k) == split.particles().get<field::Material>(own) &&
+                     all.get<field::Mass>(k) == split.particles().get<field::Mass>(own);
+  }
+  CHECK(fields_equal);
+  CHECK(dv <= 1e-11);  // the serial run's grains (summation order only; measured below 1e-13 m/s)
 }
 
 TEST_CASE("DEM over z slabs: a restart from per-rank checkpoints continues bit for bit", "[mpi][dem][slab]") {

@@ -4,12 +4,14 @@
 // run cleanly with the reason (RunStopped) so the driver can write a final checkpoint.
 #pragma once
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/field.hpp"
+#include "lesdem/parallel/serial.hpp"
 
 namespace lesdem {
 
@@ -48,25 +50,31 @@ class Watchdog {
     if constexpr (Sim::has_grains) check_grains(sim.grains(), sim.time());
   }
 
-  /// Throws RunStopped for a non-finite u, v, w or p, or a CFL above max_cfl (dt in s).
+  /// Throws RunStopped for a non-finite u, v, w or p, or a CFL above max_cfl (dt in s). A
+  /// fluid over ranks scans its own planes and every rank stops when one finds a fault.
   template <class Fluid>
   void check_fluid(const Fluid& f, double dt, double t) {
     const auto& g = f.grid();
+    int nz = g.nz(), k0 = 0;  // the planes held here, and the first one's global index
+    if constexpr (requires { f.slab(); }) nz = f.slab().nz, k0 = f.slab().k_begin;
+    std::string fault;
     auto scan = [&](const auto& fld, const char* name, bool yface) {
       const int ny = yface ? g.ny() + 1 : g.ny();
-      for (int k = 0; k < g.nz(); ++k)
-        for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz && fault.empty(); ++k)
+        for (int j = 0; j < ny && fault.empty(); ++j)
           for (int i = 0; i < g.nx(); ++i)
             if (!std::isfinite(fld(i, j, k))) {
               char buf[256];
               std::snprintf(buf, sizeof buf, "non-finite fluid %s = %g at cell (%d, %d, %d), y = %.4g m, t = %.6g s", name,
-                            fld(i, j, k), i, j, k, yface ? g.yf(j) : g.yc(j), t);
-              throw RunStopped(buf);
+                            fld(i, j, k), i, j, k + k0, yface ? g.yf(j) : g.yc(j), t);
+              fault = buf;
+              break;
             }
     };
     scan(f.u(), "u", false), scan(f.v(), "v", true), scan(f.w(), "w", false), scan(f.p(), "p", false);
+    stop_if_any(comm_of(f), fault);
     if (dt > 0) {
-      cfl_ = dt / f.stable_dt(1.0);
+      cfl_ = dt / f.stable_dt(1.0);  // the smallest over ranks
       if (cfl_ > lim_.max_cfl) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "CFL %.3g above the limit %.3g at t = %.6g s (dt = %.3g s)", cfl_, lim_.max_cfl, t, dt);
@@ -76,10 +84,11 @@ class Watchdog {
   }
 
   /// Throws RunStopped for a non-finite grain position or velocity, or an overlap above
-  /// max_overlap_ratio.
+  /// max_overlap_ratio. Grains over ranks: every rank stops when one finds a fault.
   template <class Grains>
   void check_grains(const Grains& gr, double t) {
     const auto& p = gr.particles();
+    std::string fault;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3 x = p.template get<dem::field::Position>(i), v = p.template get<dem::field::Velocity>(i);
       if (!x.allFinite() || !v.allFinite()) {
@@ -87,11 +96,13 @@ class Watchdog {
         std::snprintf(buf, sizeof buf, "non-finite grain id %llu: position (%g, %g, %g), velocity (%g, %g, %g), t = %.6g s",
                       static_cast<unsigned long long>(p.template get<dem::field::GlobalId>(i)), x.x(), x.y(), x.z(), v.x(),
                       v.y(), v.z(), t);
-        throw RunStopped(buf);
+        fault = buf;
+        break;
       }
     }
+    stop_if_any(comm_of(gr), fault);
     if constexpr (requires { gr.max_overlap_ratio(); }) {
-      overlap_ = gr.max_overlap_ratio();
+      overlap_ = comm_of(gr).max(gr.max_overlap_ratio());
       if (overlap_ > lim_.max_overlap_ratio) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "largest overlap %.3g of a diameter above the limit %.3g at t = %.6g s", overlap_,
@@ -102,6 +113,22 @@ class Watchdog {
   }
 
  private:
+  // The part's communicator (a part without one is on one rank).
+  template <class Part>
+  static auto comm_of(const Part& part) {
+    if constexpr (requires { part.comm(); }) return part.comm();
+    else return parallel::Serial{};
+  }
+  // A fault found on any rank stops every rank (none is left waiting in a collective); the
+  // rank that found it names it, the others say where to look.
+  template <class Comm>
+  static void stop_if_any(const Comm& comm, const std::string& fault) {
+    const bool here = !fault.empty();
+    if (comm.max(static_cast<std::int64_t>(here ? 1 : 0)) == 0) return;
+    if (comm.size() == 1) throw RunStopped(fault);
+    throw RunStopped(here ? fault + " (rank " + std::to_string(comm.rank()) + ")" : "a fault on another rank (named in that rank's message)");
+  }
+
   WatchdogLimits lim_;
   double cfl_ = 0, overlap_ = 0;
 };
