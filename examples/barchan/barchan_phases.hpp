@@ -23,6 +23,7 @@
 #include "dune_study.hpp"
 #include "horn_grains.hpp"
 #include "phases.hpp"
+#include "ranks.hpp"
 #include "run_record.hpp"
 #include "spinup.hpp"
 
@@ -44,7 +45,8 @@ void fill_pile(Grains& grains, const Params& p, bool quiet) {
     spheres.insert(spheres.end(), more.begin(), more.end());
   }
   for (const auto& s : spheres) grains.add_grain(s.centre, s.radius, p.rho_p);
-  if (!quiet) std::cerr << "lesdem-barchan: " << grains.size() << " grains in a cone fill " << cone.height * 1e3 << " mm high\n";
+  const auto added = grains.comm().sum(static_cast<std::int64_t>(grains.size()));  // over the ranks of a split scene
+  if (!quiet) std::cerr << "lesdem-barchan: " << added << " grains in a cone fill " << cone.height * 1e3 << " mm high\n";
 }
 
 /// The spin-up of the preset's channel into `file` (a given spinup_from is reused as it is).
@@ -64,40 +66,49 @@ inline StudyOptions study_options(const Params& p) {
   return so;
 }
 
-/// A run resumed into another directory takes its pile and (when it has one) its spin-up along.
-inline void copy_run_files(const std::filesystem::path& from, const std::filesystem::path& to, const std::filesystem::path& spinup) {
+/// A run resumed into another directory takes its pile and (when it has one) its spin-up along:
+/// `spinup` (this rank's file of the run resumed) becomes `spinup_copy`; the pile is copied
+/// by the root (`copy_pile`).
+inline void copy_run_files(const std::filesystem::path& from, const std::filesystem::path& to, const std::filesystem::path& spinup,
+                           const std::filesystem::path& spinup_copy, bool copy_pile) {
   namespace fs = std::filesystem;
   if (from == to) return;
   if (!fs::exists(from / "pile.bin"))
     throw Error("--resume " + from.string(), "no pile.bin", "the directory of a coupled lesdem-barchan run");
-  if (fs::exists(spinup)) fs::copy_file(spinup, to / "spinup.bin", fs::copy_options::overwrite_existing);
-  fs::copy_file(from / "pile.bin", to / "pile.bin", fs::copy_options::overwrite_existing);
+  if (fs::exists(spinup)) fs::copy_file(spinup, spinup_copy, fs::copy_options::overwrite_existing);
+  if (copy_pile) fs::copy_file(from / "pile.bin", to / "pile.bin", fs::copy_options::overwrite_existing);
 }
 
 /// Pours the pile in still water (with the pour's own floor friction when one is set), saves it
-/// as `pile_file`, imposes the spin-up field `spinup_file` and, for t_hold > 0, holds the pile
-/// while that field adjusts to it. Records the phases' wall times and the hold's largest
-/// displacement in `rec`; the coupled phase starts at rec.t0.
-template <class Scene>
-void pour_and_impose(Scene& sim, const Params& p, RunRecord& rec, const std::filesystem::path& pile_file,
+/// as `pile_file` (the root, from `all`: every rank's grains), imposes the spin-up field
+/// `spinup_file` (this rank's) and, for t_hold > 0, holds the pile while that field adjusts to
+/// it. Records the phases' wall times and (the root) the hold's largest displacement in `rec`;
+/// the coupled phase starts at rec.t0. Every rank calls it.
+template <class Scene, class All>
+void pour_and_impose(Scene& sim, All& all, const Params& p, RunRecord& rec, const std::filesystem::path& pile_file,
                      const std::filesystem::path& spinup_file, const Vec3& gravity, const ProgressOptions& popt) {
   auto& grains = sim.grains();
+  const bool root = grains.comm().rank() == 0;
   const double w0 = wall_seconds();
   const auto flow_law = grains.law();
   auto pour_law = flow_law;
   if (p.pour_wall_friction >= 0) pour_law.wall_friction = p.pour_wall_friction, grains.set_law(pour_law);
   run_phase(sim, p.t_pour, p.preset + " pour", popt, [&](Scene&) { return "max speed " + detail::num(grains.max_speed(), "%.4g") + " m/s"; });
   rec.pour_wall = wall_seconds() - w0;
-  io::CheckpointWriter w;
-  save_grains(w, "pile", grains);
-  w.write(pile_file);
+  all.refresh();
+  if (root) {
+    io::CheckpointWriter w;
+    save_grains(w, "pile", all);
+    w.write(pile_file);
+  }
   grains.set_law(flow_law);
   io::load_checkpoint(spinup_file, sim.fluid());  // the spin-up field replaces the still water
   if (p.t_hold > 0) {
     const double w1 = wall_seconds();
-    const analysis::DisplacementSince frozen(grains.particles());
+    const analysis::DisplacementSince frozen(all.particles());
     hold_grains(sim, p.t_hold, p.fixed_bed_mass, gravity, p.preset + " hold", popt, [](Scene&) { return std::string("pile held"); });
-    rec.hold_disp = frozen.max_displacement(grains.particles(), p.recirculate ? p.lx : 0.0, p.lz);
+    all.refresh();
+    rec.hold_disp = frozen.max_displacement(all.particles(), p.recirculate ? p.lx : 0.0, p.lz);
     rec.hold_wall = wall_seconds() - w1;
   }
   rec.t0 = sim.time(), rec.next_frame = rec.next_vtk = rec.next_vtk_fluid = rec.t0;
@@ -123,12 +134,13 @@ struct VtkFrames {
     grains.add(t, gf), grains.write(), bed.add(t, bf), bed.write();
     ++count;
   }
-  /// Frame `count` (then counted on) of the flow and the void fraction at coupled time t.
+  /// Frame `count` (then counted on) of the flow and the void fraction at coupled time t. Over
+  /// MPI ranks every rank calls it (each gives its planes); rank 0 writes the frame and the list.
   template <class Scene>
   void flow(Scene& sim, double t, long long& count) {
     const std::string f = "fluid_" + std::to_string(count++) + ".vtr";
     write_fluid_vtr(out / f, sim.fluid(), &sim.coupling().void_fraction().eps);
-    fluid.add(t, f), fluid.write();
+    if (sim.fluid().comm().rank() == 0) fluid.add(t, f), fluid.write();
   }
 };
 
@@ -145,19 +157,21 @@ void record_costs(Outcome& o, Scene& sim, double sec_per_sim_sec, double median_
 }
 
 /// Writes the run's state file: the scene, the measurements and the run's record, with the
-/// choices a resume must repeat (check_resumable).
-template <class Scene>
-void save_run_state(const std::filesystem::path& file, const Params& p, const Scene& sim, const DuneStudy& study, const RunRecord& rec,
-                    double coupled_wall) {
+/// choices a resume must repeat (check_resumable). Over MPI ranks each rank writes its own
+/// (its part of the scene); the root's also holds the grains' public state from `all` and the
+/// measurements (`study`, null on the other ranks).
+template <class Scene, class All>
+void save_run_state(const std::filesystem::path& file, const Params& p, const Scene& sim, const All& all, const DuneStudy* study,
+                    const RunRecord& rec, double coupled_wall) {
   io::CheckpointWriter w;
   w.put("barchan/preset", p.preset);
   w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));
   w.put("barchan/equations", p.equations);
   w.put("barchan/forces", p.forces);
   w.put("barchan/coupling", p.choice.describe());
-  save_grains(w, "grains", sim.grains());  // the grains' public state, for scripts
+  if (study) save_grains(w, "grains", all);  // the grains' public state, for scripts
   sim.save(w);
-  study.save(w);
+  if (study) study->save(w);
   rec.save(w, coupled_wall);
   w.write(file);
 }

@@ -41,6 +41,7 @@ struct Outcome {
   double u_tau_final = 0, tau_final = 0, u_bulk_final = 0;  ///< m/s, m^2/s^2, m/s
   double sec_per_sim_sec = 0, median_step = 0, session_wall = 0;
   long long dem_rebuilds = 0;            ///< DEM neighbour-list builds, all sessions
+  int ranks = 1;                         ///< MPI ranks the run was split over (1: serial)
   double asleep_fraction = 0;            ///< mean fraction of grains asleep over this session's coupled intervals
   double dem_rebuild_seconds = 0;        ///< wall s in those builds, this session
   FixedBedResult fixed;
@@ -119,7 +120,7 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
   j.set("spinup_wall_seconds", spin.wall).set("spinup_reused", spin.reused).set("spinup_seeded", spin.seeded).set("pour_wall_seconds", rec.pour_wall);
   j.set("t_hold", p.t_hold).set("hold_wall_seconds", rec.hold_wall).set("hold_max_grain_displacement_m", rec.hold_disp);
   j.set("coupled_wall_seconds", rec.wall_coupled).set("coupled_steps", rec.steps_coupled);
-  j.set("median_step_seconds", o.median_step).set("dem_rebuilds", o.dem_rebuilds).set("asleep_fraction", o.asleep_fraction).set("dem_rebuild_seconds_this_session", o.dem_rebuild_seconds).set("threads", max_threads());
+  j.set("median_step_seconds", o.median_step).set("dem_rebuilds", o.dem_rebuilds).set("asleep_fraction", o.asleep_fraction).set("dem_rebuild_seconds_this_session", o.dem_rebuild_seconds).set("threads", max_threads()).set("ranks", o.ranks);
   j.set("shields_advisor", o.advice.shields).set("galileo", o.advice.galileo).set("impact_number", o.advice.impact_number);
   for (const auto& [name, sec] : o.timers) timers.set(name + "_s", sec);
   j.set("phase_seconds_this_session", timers);
@@ -134,7 +135,7 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
     << (p.recirculate ? " (recirculating: grains leaving at the outlet re-enter at the inlet; the paper: none enter). " : ". ")
     << "Wall time " << num(run_wall) << " s over all sessions (spin-up " << num(spin.wall) << " s, pour " << num(rec.pour_wall)
     << " s, coupled " << num(rec.wall_coupled) << " s, fixed bed " << num(o.fixed.wall) << " s) on " << max_threads()
-    << " thread(s). Coupling: " << p.choice.describe() << ", equations " << p.equations << ", forces " << p.forces
+    << " thread(s)" << (o.ranks > 1 ? " x " + std::to_string(o.ranks) + " MPI ranks" : std::string()) << ". Coupling: " << p.choice.describe() << ", equations " << p.equations << ", forces " << p.forces
     << ".\n\n";
   r << "| quantity | this run | paper (Alvarez & Franklin 2020) |\n|---|---|---|\n";
   r << "| Shields number theta (spin-up / final) | " << num(theta_spin) << " / " << num(theta_final)

@@ -21,6 +21,7 @@
 #include "lesdem/io/csv.hpp"
 #include "lesdem/stepper/run.hpp"
 #include "example_support.hpp"
+#include "ranks.hpp"
 
 namespace lesdem::examples::barchan {
 
@@ -45,13 +46,16 @@ struct FixedBedResult {
 };
 
 /// Runs the phase on `sim` over the dune `geom` (bed map `map`); writes fixed_bed_profiles.csv.
+/// Over MPI ranks every rank runs it with the same geom; rank 0 measures and writes.
 template <class Sim>
 FixedBedResult run_fixed_bed(Sim& sim, const FixedBedOptions& o, const analysis::DuneGeometry& geom,
                              const analysis::BedHeightMap& map, const std::filesystem::path& out) {
   FixedBedResult r;
   const double w0 = wall_seconds();
   auto& grains = sim.grains();
-  const analysis::DisplacementSince frozen(grains.particles());
+  GrainsOnRoot all(grains);  // over MPI ranks the displacement is measured on the root's copy
+  all.refresh();
+  const analysis::DisplacementSince frozen(all.particles());
   scale_grain_inertia(grains, o.mass_factor);
   const Vec3 gravity = grains.gravity();
   grains.set_gravity(Vec3::Zero());
@@ -67,8 +71,12 @@ FixedBedResult run_fixed_bed(Sim& sim, const FixedBedOptions& o, const analysis:
   });
   progress.finish(sim.time() - t0, sim.steps());
   grains.set_gravity(gravity);
+  stress.combine(sim.fluid().comm());  // over ranks the plane's holder had the sums
+  all.refresh();
   r.samples = stress.samples();
-  r.max_displacement = frozen.max_displacement(grains.particles(), o.period_x, o.period_z);
+  r.wall = wall_seconds() - w0;
+  if (sim.fluid().comm().rank() != 0) return r;  // the root measures and writes
+  r.max_displacement = frozen.max_displacement(all.particles(), o.period_x, o.period_z);
   io::CsvTable prof({"station", "x_over_L", "y", "y_d_over_delta", "u_mean_over_ustar", "uu_plus", "vv_plus", "minus_uv_plus"});
   const double us2 = o.u_star * o.u_star;
   r.uv_max = -1e300;

@@ -168,9 +168,6 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs, Comm comm = {})
                                       ld::fluid::equations::Incompressible, Comm>;
   constexpr bool distributed = !std::same_as<Comm, ld::parallel::Serial>;
   const bool root = comm.rank() == 0;
-  if (distributed && p.vtk_snapshots > 0)
-    throw ld::Error("vtk_snapshots under mpirun (" + std::to_string(comm.size()) + " ranks)", std::to_string(p.vtk_snapshots),
-                    "0 (snapshots of a field split over ranks are not written yet)");
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{p.expansion_ratio, p.first_cell});
   Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk}, {}, comm);
   if (cl.check()) {  // --check: the grid and the flow built, the turbulent start laid; nothing run or written
@@ -239,8 +236,8 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs, Comm comm = {})
   std::vector<double> step_seconds;
   auto write_vtk = [&]() {
     const std::string name = "channel_" + std::to_string(snap++) + ".vtr";
-    ld::io::write_flow_vtr(out / name, flow);
-    pvd.add(flow.time(), name);
+    ld::io::write_flow_vtr(out / name, flow);  // over ranks: every rank's planes, written by rank 0
+    if (root) pvd.add(flow.time(), name);
   };
   const double wall0 = ld::wall_seconds();
   while (flow.time() < t_end * (1.0 - 1e-12) && flow.steps() < p.max_steps) {

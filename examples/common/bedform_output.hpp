@@ -42,10 +42,12 @@ void write_grains_vtp(const std::filesystem::path& path, const Grains& g, const 
 }
 
 /// The flow as a VTK RectilinearGrid frame with its void fraction `eps` (one value per cell;
-/// nullptr or another size: a single-phase frame, eps = 1).
+/// nullptr or another size: a single-phase frame, eps = 1). Over MPI ranks every rank calls
+/// it with its own planes' eps; rank 0 writes.
 template <class Flow>
 void write_fluid_vtr(const std::filesystem::path& path, const Flow& flow, const std::vector<double>* eps) {
-  const std::size_t cells = static_cast<std::size_t>(flow.grid().nx()) * flow.grid().ny() * flow.grid().nz();
+  // The cells held here (over MPI ranks: this rank's planes; write_flow_vtr gathers them).
+  const std::size_t cells = static_cast<std::size_t>(flow.grid().nx()) * flow.grid().ny() * flow.slab().nz;
   const bool have_eps = eps && eps->size() == cells;
   const std::vector<double> ones(have_eps ? 0 : cells, 1.0);
   io::write_flow_vtr(path, flow, {io::VtkArray("eps", std::span<const double>(have_eps ? *eps : ones))});

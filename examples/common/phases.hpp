@@ -41,21 +41,27 @@ void hold_grains(Scene& sim, double duration, double mass_factor, const Vec3& gr
   grains.set_gravity(gravity);
 }
 
+/// A wall-clock decision taken alone (one rank); over MPI ranks Ranks::any makes it every rank's.
+struct DecideAlone {
+  bool operator()(bool yes) const { return yes; }
+};
+
 /// An observer for lesdem::run that calls fn() every `minutes` of wall time from now (a
-/// periodic checkpoint); never when minutes <= 0.
-template <class Fn>
-auto every_wall_minutes(double minutes, Fn fn) {
-  return [minutes, fn = std::move(fn), next = wall_seconds() + 60.0 * minutes](auto&) mutable {
-    if (minutes > 0 && wall_seconds() > next) fn(), next += 60.0 * minutes;
+/// periodic checkpoint); never when minutes <= 0. `agree` makes the decision every rank's.
+template <class Fn, class Agree = DecideAlone>
+auto every_wall_minutes(double minutes, Fn fn, Agree agree = {}) {
+  return [minutes, fn = std::move(fn), agree, next = wall_seconds() + 60.0 * minutes](auto&) mutable {
+    if (minutes > 0 && agree(wall_seconds() > next)) fn(), next += 60.0 * minutes;
   };
 }
 
 /// An observer that stops the run cleanly (RunStopped: the run's stop handler saves its state)
 /// once `minutes` of wall time have passed since the wall clock read `start`; never when
-/// minutes <= 0.
-inline auto wall_time_limit(double minutes, double start) {
-  return [minutes, start](auto&) {
-    if (minutes > 0 && wall_seconds() - start > 60.0 * minutes)
+/// minutes <= 0. `agree` makes the decision every rank's.
+template <class Agree = DecideAlone>
+auto wall_time_limit(double minutes, double start, Agree agree = {}) {
+  return [minutes, start, agree](auto&) {
+    if (minutes > 0 && agree(wall_seconds() - start > 60.0 * minutes))
       throw RunStopped("max_wall_minutes = " + detail::to_text(minutes) + " reached");
   };
 }

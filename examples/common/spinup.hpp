@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -42,6 +43,9 @@ struct SpinupOptions {
   double t_after_seed = 0.5;       ///< s of flow after a seed
   std::string label = "spin-up";   ///< of the progress line and the messages
   ProgressOptions progress{};      ///< of the progress line
+  /// Over MPI ranks, each rank's yes made every rank's (Ranks::any): whether a spin-up file is
+  /// missing or unreadable, whether a checkpoint is due; unset on one rank.
+  std::function<bool(bool)> agree{};
 };
 
 /// What it did.
@@ -85,9 +89,19 @@ SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool 
   // short run after it (a spin-up file written from the same seed is reused against it).
   const bool seedable = !o.seed_file.empty() && fs::exists(o.seed_file) && io::flow_seed_matches(o.seed_file, flow);
   const double t_end = seedable ? o.t_after_seed : o.t_end;
-  if (fs::exists(r.file)) {
+  auto agree = [&](bool yes) { return o.agree ? o.agree(yes) : yes; };
+  if (!agree(!fs::exists(r.file))) {  // every rank has its file
+    std::string failure;
     try {
       io::load_checkpoint(r.file, flow);
+    } catch (const Error& e) {
+      failure = e.what();
+    }
+    if (agree(!failure.empty())) {  // one rank could not load its file: none reuses its own
+      if (o.file_given) throw failure.empty() ? Error("spinup_from", r.file.string(), "a spin-up every rank can load (another rank could not)") : Error(failure);
+      if (!quiet) log << o.label << ": spin-up file not reusable (" << (failure.empty() ? "another rank's" : failure) << "), recomputing\n";
+      flow = make();
+    } else {
       w0 -= read_spinup_wall(r.file);  // continuing: the earlier sessions' cost counts
       if (flow.time() + 1e-12 >= t_end) {
         r.reused = true;
@@ -96,10 +110,6 @@ SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool 
         if (!quiet) log << o.label << ": reusing the spin-up field " << r.file << " (t = " << r.time << " s)\n";
         return r;
       }
-    } catch (const Error& e) {
-      if (o.file_given) throw;
-      if (!quiet) log << o.label << ": spin-up file not reusable (" << e.what() << "), recomputing\n";
-      flow = make();
     }
   } else if (o.file_given) {
     throw Error("spinup_from", r.file.string(), "an existing spin-up checkpoint");
@@ -119,7 +129,7 @@ SpinupResult spin_up(Make make, const SpinupOptions& o, std::ostream& log, bool 
     const double dt = std::min({flow.stable_dt(o.cfl), o.max_fluid_dt, t_end - flow.time() + 1e-15});
     flow.step(dt);
     if (!std::isfinite(flow.bulk_velocity())) throw Error("spin-up bulk velocity", "not finite", "a stable run: lower cfl");
-    if (wall_seconds() > next_ckpt) {
+    if (agree(wall_seconds() > next_ckpt)) {
       save_spinup(flow, r.file, wall_seconds() - w0);
       next_ckpt += 60.0 * o.checkpoint_minutes;
     }

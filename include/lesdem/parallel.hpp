@@ -4,5 +4,6 @@
 // (parallel_for, OpenMP) are lesdem/core/parallel.hpp.
 #pragma once
 #include "lesdem/parallel/communicator.hpp"
+#include "lesdem/parallel/gather.hpp"
 #include "lesdem/parallel/mpi.hpp"
 #include "lesdem/parallel/serial.hpp"

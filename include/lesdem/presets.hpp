@@ -27,6 +27,10 @@ using PaperForces = coupling::Forces<coupling::force::Drag<coupling::drag::Gidas
 using PaperCoupling = coupling::TwoWay<coupling::voidfraction::Kernel, PaperForces>;
 /// The barchan scene of the paper.
 using PaperBarchan = CoupledStepper<PaperFluid, PaperGrains, PaperCoupling>;
+/// The same scene on a communicator: PaperBarchanOn<parallel::Mpi> runs it over MPI z slabs
+/// (PaperBarchanOn<parallel::Serial> is PaperBarchan).
+template <class Comm>
+using PaperBarchanOn = PaperBarchan::with_comm<Comm>;
 /// The same scene with the coupling choices CFDEMcoupling's defaults make (the paper's
 /// tools): the divided void fraction (29 sample points) clamped at 0.1, the drag against
 /// a fluid velocity held over each coupling interval, and the added mass's fluid-acceleration

@@ -27,3 +27,6 @@ endfunction()
 lesdem_add_ranks_test(mpi.channel_example lesdem-channel check_channel_ranks.sh)
 # lesdem-pile's settled-bed benchmark: the same bed at 1, 2 and 4 ranks.
 lesdem_add_ranks_test(mpi.pile_example lesdem-pile check_pile_ranks.sh)
+# lesdem-barchan, every phase: a short smoke run at 1, 2 and 4 ranks, the whole preset at 2, a
+# per-rank resume, the refusals.
+lesdem_add_ranks_test(mpi.barchan_example lesdem-barchan check_barchan_ranks.sh)

@@ -2,8 +2,8 @@
 # lesdem-channel under mpirun: the smoke case at 1 rank (the serial path) and at 2 and 4 ranks
 # (z-slabs) gives the same summary to 1e-9 relative (u_tau, tau_w, u_bulk, re_tau, the steps
 # equal); a run stopped after 6 steps and resumed from its per-rank checkpoints equals, value
-# for value, the one run straight through; a resume at another rank count is refused naming
-# the missing file.
+# for value, the one run straight through; a VTK snapshot at 2 ranks is the whole grid's file;
+# a resume at another rank count is refused naming the missing file.
 #   check_channel_ranks.sh LESDEM_CHANNEL MPIEXEC [MPIEXEC_PREFLAGS...]
 set -euo pipefail
 exe="$1"; mpiexec="$2"; shift 2
@@ -38,6 +38,11 @@ for key in ("steps", "u_tau", "tau_w", "u_bulk", "re_tau", "simulated_time"):
     assert a[key] == b[key], (key, a[key], b[key])
 print("2 ranks: resumed run equals the straight one:", {k: a[k] for k in ("steps", "u_tau")})
 PY
+# VTK snapshots at 2 ranks: the whole grid's file, written once (the same size as one rank's).
+run 1 --set vtk_snapshots=1 --out "$work/vtk1"
+run 2 --set vtk_snapshots=1 --out "$work/vtk2"
+[ "$(stat -c %s "$work/vtk1/channel_0.vtr")" = "$(stat -c %s "$work/vtk2/channel_0.vtr")" ] || { echo "the 2-rank snapshot is not the whole grid's"; exit 1; }
+grep -q channel_0.vtr "$work/vtk2/channel.pvd"
 # Another rank count finds no checkpoint of its own.
 if run 4 --resume "$work/np2" --out "$work/wrong" 2> "$work/wrong.err"; then
   echo "a 4-rank resume of a 2-rank run was accepted"; exit 1

@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +30,7 @@
 #include "lesdem/grid.hpp"
 #include "lesdem/io/channel_vtk.hpp"
 #include "lesdem/io/checkpoint.hpp"
+#include "lesdem/io/flow_seed.hpp"
 #include "lesdem/parallel.hpp"
 #include "lesdem/stepper/watchdog.hpp"
 
@@ -121,8 +124,53 @@ TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for b
   CHECK(comm.sum(differ) == 0);
   CHECK(resumed.time() == run.time());
   CHECK(resumed.steps() == run.steps());
-  // A flow split over ranks is not written to VTK as if it were the whole grid.
-  if (comm.size() > 1) CHECK_THROWS_AS(io::write_flow_vtr(path.string() + ".vtr", run), Error);
+}
+
+TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, written by rank 0", "[mpi][channel][vtk]") {
+  const parallel::Mpi comm;
+  const Geo g(2.0, 1.0, 1.0, 8, 6, 12, grid::GeometricStretching{2.0});
+  const FluidProperties props{1000.0, 1e-3};
+  Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Serial> whole(g, props);
+  Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Mpi> slab(g, props, {}, {}, {}, comm);
+  // The same velocity on both, a function of the global cell (ghosts included), so that the
+  // files can be compared byte for byte (a projected start differs in the last bits over ranks).
+  auto lay = [](auto& flow, int k_begin) {
+    auto value = [](int c, int i, int j, int k) { return std::sin(0.3 * i + 0.7 * j + 1.1 * k + c) + 0.01 * k; };
+    for (int k = -1; k <= flow.slab().nz; ++k)
+      for (int j = -1; j <= 7; ++j)
+        for (int i = -1; i <= 8; ++i) {
+          flow.u()(i, j, k) = value(0, i, j, k + k_begin), flow.w()(i, j, k) = value(2, i, j, k + k_begin);
+          if (j <= 6) flow.v()(i, j, k) = value(1, i, j, k + k_begin);
+        }
+  };
+  lay(whole, 0), lay(slab, slab.slab().k_begin);
+  // An extra cell array (a void fraction, say) of each rank's own cells, the global cell index in it.
+  const std::size_t plane = 8 * 6, first = static_cast<std::size_t>(slab.slab().k_begin) * plane;
+  std::vector<double> eps_whole(12 * plane), eps_mine(static_cast<std::size_t>(slab.slab().nz) * plane);
+  for (std::size_t c = 0; c < eps_whole.size(); ++c) eps_whole[c] = 0.4 + 1e-3 * static_cast<double>(c);
+  for (std::size_t c = 0; c < eps_mine.size(); ++c) eps_mine[c] = eps_whole[first + c];
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto one = dir / ("lesdem_vtk_one_" + std::to_string(comm.size()) + ".vtr"), split = dir / ("lesdem_vtk_split_" + std::to_string(comm.size()) + ".vtr");
+  if (comm.rank() == 0) io::write_flow_vtr(one, whole, {io::VtkArray("eps", std::span<const double>(eps_whole))});
+  io::write_flow_vtr(split, slab, {io::VtkArray("eps", std::span<const double>(eps_mine))});  // every rank
+  if (comm.rank() == 0) {
+    auto bytes = [](const std::filesystem::path& f) {
+      std::ifstream in(f, std::ios::binary);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string a = bytes(one), b = bytes(split);
+    CHECK(a.size() > 10000);
+    CHECK(a == b);
+    std::filesystem::remove(one), std::filesystem::remove(split);
+  } else {
+    CHECK_FALSE(std::filesystem::exists(split.string() + ".rank"));
+  }
+  // An extra array of the whole grid's cells on a split flow is refused on every rank, nothing written.
+  if (comm.size() > 1) {
+    CHECK_THROWS_WITH(io::write_flow_vtr(dir / "lesdem_vtk_bad.vtr", slab, {io::VtkArray("eps", std::span<const double>(eps_whole))}),
+                      Catch::Contains("one tuple per cell of this rank's planes"));
+    CHECK_FALSE(std::filesystem::exists(dir / "lesdem_vtk_bad.vtr"));
+  }
 }
 
 TEST_CASE("slab channel: the watchdog scans each rank's planes and stops every rank, naming the global cell", "[mpi][channel][watchdog]") {
@@ -138,6 +186,33 @@ TEST_CASE("slab channel: the watchdog scans each rank's planes and stops every r
   const std::string named = "cell (3, 2, 10)";
   if (s.holds(10)) CHECK_THROWS_WITH(dog.check_fluid(flow, 0.0, 0.0), Catch::Contains(named));
   else CHECK_THROWS_WITH(dog.check_fluid(flow, 0.0, 0.0), Catch::Contains("another rank"));
+}
+
+TEST_CASE("slab channel: a flow seed of the whole grid gives each rank its planes and their ghosts", "[mpi][channel][seed]") {
+  const parallel::Mpi comm;
+  const Geo g(2.0, 1.0, 1.0, 8, 8, 12, grid::GeometricStretching{2.0});
+  const FluidProperties props{1000.0, 1e-3};
+  using S = Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Serial>;
+  S whole(g, props);
+  whole.set_turbulent(1.0, 0.06, 0.2, 11);
+  const auto path = std::filesystem::temp_directory_path() / ("lesdem_slab_seed_" + std::to_string(comm.size()) + ".seed");
+  if (comm.rank() == 0) io::write_flow_seed(path, whole);
+  comm.barrier();
+  S from_seed(g, props);
+  io::read_flow_seed(path, from_seed);  // the serial reading: the seed in single precision
+  Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Mpi> slab(g, props, {}, {}, {}, comm);
+  io::read_flow_seed(path, slab);
+  const ZSlab& s = slab.slab();
+  std::int64_t differ = 0;
+  for (int k = -1; k <= s.nz; ++k)  // own planes and both ghost planes
+    for (int j = -1; j <= g.ny(); ++j)
+      for (int i = -1; i <= g.nx(); ++i)
+        differ += slab.u()(i, j, k) != from_seed.u()(i, j, k + s.k_begin) || slab.w()(i, j, k) != from_seed.w()(i, j, k + s.k_begin) ||
+                  slab.v()(i, j + 1, k) != from_seed.v()(i, j + 1, k + s.k_begin);
+  CHECK(comm.sum(differ) == 0);
+  if (comm.size() > 1) CHECK_THROWS_WITH(io::write_flow_seed(path.string() + ".split", slab), Catch::Contains("ranks"));
+  comm.barrier();
+  if (comm.rank() == 0) std::filesystem::remove(path);
 }
 
 namespace {

@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -44,6 +45,12 @@ using Flow = fluid::ChannelFlow<Geo, fluid::sgs::Wale, fluid::forcing::ConstantF
 template <class Comm>
 using Grains = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque, dem::rotation::Free, Comm>;
 using Policy = presets::PaperCoupling;
+// The paper's scene rebound onto MPI is the scene these tests run in slabs; rebound back, it
+// is the serial one (with_comm rebinds the fluid's and the grains' Comm together).
+static_assert(std::is_same_v<presets::PaperBarchanOn<parallel::Mpi>, CoupledStepper<Flow<parallel::Mpi>, Grains<parallel::Mpi>, Policy>>);
+static_assert(std::is_same_v<presets::PaperBarchanOn<parallel::Mpi>::with_comm<parallel::Serial>, presets::PaperBarchan>);
+static_assert(presets::PaperBarchanOn<parallel::Mpi>::in_slabs && !presets::PaperBarchan::in_slabs);
+static_assert(std::is_same_v<presets::PaperDem::with_comm<parallel::Mpi>::fluid_type, NoFluid>);  // a part without a Comm is kept
 
 constexpr double lx = 0.032, ly = 0.02, lz = 0.024;
 

@@ -38,16 +38,33 @@ class StationStresses {
   }
 
   /// Adds the flow's current velocity (fluid.u(), fluid.v() with (i, j, k) access).
+  /// A flow in z slabs over MPI ranks: the rank holding the plane adds it, every rank counts
+  /// the sample; combine() then gives every rank the plane's sums.
   template <class Fluid>
   void sample(const Fluid& f) {
+    int k = k_;
+    if constexpr (requires { f.slab(); }) {
+      if (!f.slab().holds(k_)) {
+        ++samples_;
+        return;
+      }
+      k = k_ - f.slab().k_begin;
+    }
     for (std::size_t q = 0; q < i_.size(); ++q)
       for (int j = 0; j < ny_; ++j) {
         const int i = i_[q];
-        const double u = 0.5 * (f.u()(i, j, k_) + f.u()(i + 1, j, k_)), v = 0.5 * (f.v()(i, j, k_) + f.v()(i, j + 1, k_));
+        const double u = 0.5 * (f.u()(i, j, k) + f.u()(i + 1, j, k)), v = 0.5 * (f.v()(i, j, k) + f.v()(i, j + 1, k));
         double* s = &sums_[5 * (q * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j))];
         s[0] += u, s[1] += v, s[2] += u * u, s[3] += v * v, s[4] += u * v;
       }
     ++samples_;
+  }
+
+  /// Over MPI ranks, once after the last sample: the plane holder's sums on every rank (the
+  /// others hold zeros). Collective; on one rank (parallel::Serial) nothing changes.
+  template <class Comm>
+  void combine(const Comm& comm) {
+    comm.sum_in_place(sums_);
   }
 
   long long samples() const { return samples_; }       ///< samples added

@@ -26,6 +26,9 @@ inline std::vector<float> to_float(std::span<const double> v) { return std::vect
 /// Writes the velocity of `flow` (a fluid::ChannelFlow) and its grid to `path`, atomically.
 template <class Flow>
 void write_flow_seed(const std::filesystem::path& path, const Flow& flow) {
+  if constexpr (requires { flow.comm(); })
+    if (flow.comm().size() > 1)
+      throw Error("write_flow_seed of a flow over ranks", std::to_string(flow.comm().size()) + " ranks", "1 (a seed holds the whole grid)");
   const auto& g = flow.grid();
   CheckpointWriter w;
   w.put("seed/kind", std::string(detail::flow_seed_kind));
@@ -65,8 +68,9 @@ bool flow_seed_matches(const std::filesystem::path& path, const Flow& flow) {
 }
 
 /// Replaces the velocity of `flow` by the seed at `path` (pressure, clock and statistics are
-/// left as they are). Throws lesdem::Error, the flow untouched, for an unreadable file or a
-/// seed of another grid.
+/// left as they are). A flow in z slabs over MPI ranks takes its own planes of the seed (and
+/// their neighbours as its ghosts), so a seed of the whole grid starts a split run. Throws
+/// lesdem::Error, the flow untouched, for an unreadable file or a seed of another grid.
 template <class Flow>
 void read_flow_seed(const std::filesystem::path& path, Flow& flow) {
   const CheckpointReader r(path);
@@ -75,12 +79,23 @@ void read_flow_seed(const std::filesystem::path& path, Flow& flow) {
   const auto u = r.template get_vector<float>("seed/u");
   const auto v = r.template get_vector<float>("seed/v");
   const auto w = r.template get_vector<float>("seed/w");
-  if (u.size() != flow.u().span().size() || v.size() != flow.v().span().size() || w.size() != flow.w().span().size())
-    throw Error("flow seed " + path.string() + " field sizes", std::to_string(u.size()), "the sizes of this flow's fields");
-  auto copy = [](const std::vector<float>& from, std::span<double> to) {
-    for (std::size_t q = 0; q < to.size(); ++q) to[q] = from[q];
+  // Planes are the fields' outermost index: this rank's (ghosts included) are a contiguous
+  // run of the whole grid's, starting at its first plane's lower neighbour.
+  std::size_t k_begin = 0, planes_elsewhere = 0;
+  if constexpr (requires { flow.slab(); })
+    k_begin = static_cast<std::size_t>(flow.slab().k_begin),
+    planes_elsewhere = static_cast<std::size_t>(flow.slab().nz_total - flow.slab().nz);
+  auto fits = [&](const std::vector<float>& from, const auto& to) {
+    return from.size() == to.size() + planes_elsewhere * static_cast<std::size_t>(to.stride_k());
   };
-  copy(u, flow.u().span()), copy(v, flow.v().span()), copy(w, flow.w().span());
+  if (!fits(u, flow.u()) || !fits(v, flow.v()) || !fits(w, flow.w()))
+    throw Error("flow seed " + path.string() + " field sizes", std::to_string(u.size()), "the sizes of this flow's fields");
+  auto copy = [&](const std::vector<float>& from, auto& to) {
+    const std::size_t first = k_begin * static_cast<std::size_t>(to.stride_k());
+    const std::span<double> dst = to.span();
+    for (std::size_t q = 0; q < dst.size(); ++q) dst[q] = from[first + q];
+  };
+  copy(u, flow.u()), copy(v, flow.v()), copy(w, flow.w());
 }
 
 }  // namespace lesdem::io

@@ -94,6 +94,15 @@ struct replace_argument<Slot, P<A...>, New> {
 inline constexpr std::size_t contact_slot = 0;    ///< dem::System<Contact, Rolling, Rotation, ...>
 inline constexpr std::size_t sgs_slot = 1;        ///< fluid::ChannelFlow<Grid, Sgs, Forcing, Time, Poisson, Equations, ...>
 inline constexpr std::size_t equations_slot = 5;  ///< the same ChannelFlow
+inline constexpr std::size_t grains_comm_slot = 3;  ///< dem::System<Contact, Rolling, Rotation, Comm>
+inline constexpr std::size_t fluid_comm_slot = 6;   ///< fluid::ChannelFlow<..., Equations, Comm>
+// A slot of a composed part rebound; a part without arguments (NoFluid, NoGrains) kept.
+template <std::size_t Slot, class Part, class New>
+struct rebind_if_composed {
+  using type = Part;
+};
+template <std::size_t Slot, template <class...> class P, class... A, class New>
+struct rebind_if_composed<Slot, P<A...>, New> : replace_argument<Slot, P<A...>, New> {};
 template <class Grains, class Contact>
 using rebind_contact = replace_argument<contact_slot, Grains, Contact>;
 template <class Fluid, class Sgs>
@@ -149,6 +158,11 @@ class CoupledStepper {
   /// The same scene with another coupling policy.
   template <class NewCoupling>
   using with_coupling = CoupledStepper<Fluid, Grains, NewCoupling>;
+  /// The same scene on another communicator: `with_comm<parallel::Mpi>` splits the fluid, the
+  /// grains and the coupling over MPI z slabs (the fluid's and the grains' Comm rebound together).
+  template <class Comm>
+  using with_comm = CoupledStepper<typename detail::rebind_if_composed<detail::fluid_comm_slot, Fluid, Comm>::type,
+                                   typename detail::rebind_if_composed<detail::grains_comm_slot, Grains, Comm>::type, Coupling>;
   /// The same scene with one more fluid force (`with_force<coupling::force::SaffmanMeiLift>`);
   /// a force already listed is a compile error.
   template <class Force>

@@ -3,6 +3,7 @@
 // sees exactly which policies were composed), the grid, the time steps and the grain count.
 // Type names come from the compiler (core/type_name.hpp), so no policy needs boilerplate.
 #pragma once
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -11,7 +12,8 @@
 
 namespace lesdem {
 
-/// Prints the scene's parts, grid and time steps.
+/// Prints the scene's parts, grid and time steps. Over MPI ranks every rank calls it (the grain
+/// count is a sum over them); the ranks that do not print pass a stream that discards.
 template <class Sim>
 void describe(const Sim& sim, std::ostream& os) {
   os << "lesdem scene\n";
@@ -25,9 +27,13 @@ void describe(const Sim& sim, std::ostream& os) {
   } else {
     os << "  fluid    none\n";
   }
-  if constexpr (Sim::has_grains)
-    os << "  grains   " << type_name<typename Sim::grains_type>() << "\n           " << sim.grains().size() << " grains\n";
-  else
+  if constexpr (Sim::has_grains) {  // the count over every rank of a split scene: collective, so every rank calls describe
+    const auto& gr = sim.grains();
+    const long long n = gr.comm().sum(static_cast<std::int64_t>(gr.size()));
+    os << "  grains   " << type_name<typename Sim::grains_type>() << "\n           " << n << " grains";
+    if (gr.comm().size() > 1) os << " over " << gr.comm().size() << " ranks";
+    os << "\n";
+  } else
     os << "  grains   none\n";
   if constexpr (Sim::has_coupling) os << "  coupling " << type_name<typename Sim::coupling_type>() << "\n";
   else os << "  coupling none\n";

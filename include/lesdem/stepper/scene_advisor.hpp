@@ -7,6 +7,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -154,14 +155,18 @@ SceneDescription describe_scene(const Sim& sim, double friction_velocity) {
   SceneDescription sc;
   const auto& gr = sim.grains();
   const auto& pa = gr.particles();
-  if (pa.size() == 0) throw Error("advise(scene): grains in the scene", "0", "at least 1 (add the grains first)");
+  // The grains this rank owns (its ghosts follow them), summed over the ranks of a split scene.
+  const std::size_t owned = gr.size();
   double d_sum = 0.0, rho_sum = 0.0;
-  for (std::size_t i = 0; i < pa.size(); ++i) {
+  for (std::size_t i = 0; i < owned; ++i) {
     const double r = pa.template get<dem::field::Radius>(i);
     d_sum += 2.0 * r;
     rho_sum += pa.template get<dem::field::Mass>(i) / (4.0 / 3.0 * std::numbers::pi * r * r * r);
   }
-  const double n = static_cast<double>(pa.size());
+  const auto count = gr.comm().sum(static_cast<std::int64_t>(owned));
+  if (count == 0) throw Error("advise(scene): grains in the scene", "0", "at least 1 (add the grains first)");
+  d_sum = gr.comm().sum(d_sum), rho_sum = gr.comm().sum(rho_sum);
+  const double n = static_cast<double>(count);
   sc.grain_diameter = d_sum / n;
   sc.grain_density = rho_sum / n;
   sc.gravity = gr.gravity().norm();
