@@ -23,12 +23,9 @@
 
 namespace ld = lesdem;
 using Comm = ld::parallel::Mpi;
-using Serial = ld::presets::PaperBarchan;
-using Fluid = ld::fluid::ChannelFlow<Serial::fluid_type::grid_type, ld::fluid::sgs::Wale, ld::fluid::forcing::ConstantFlowRate,
-                                     ld::fluid::time::LowStorageRK3<ld::fluid::time::ExplicitDiffusion>, ld::fluid::poisson::DefaultFft,
-                                     ld::fluid::equations::Incompressible, Comm>;
-using Grains = ld::dem::System<ld::dem::contact::HertzMindlin, ld::dem::rolling::ConstantTorque, ld::dem::rotation::Free, Comm>;
-using Scene = ld::CoupledStepper<Fluid, Grains, Serial::coupling_type>;
+using Scene = ld::presets::PaperBarchanOn<Comm>;  // the paper's scene, every part over the fluid's z slabs
+using Fluid = Scene::fluid_type;
+using Grains = Scene::grains_type;
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
@@ -49,7 +46,7 @@ int main(int argc, char** argv) {
     if (intervals < 0) intervals = which == "paper" ? 10 : 40;
     ld::require_at_least("lesdem_scaling_barchan --intervals", intervals, 1);
     const Comm comm;
-    Scene sim(ld::bench::barchan_fluid<Fluid>(c, comm), ld::bench::barchan_grains<Grains>(c, comm, c.nz), Serial::coupling_type{},
+    Scene sim(ld::bench::barchan_fluid<Fluid>(c, comm), ld::bench::barchan_grains<Grains>(c, comm, c.nz), Scene::coupling_type{},
               ld::bench::barchan_stepper_config());
     for (int k = 0; k < warm_up; ++k) sim.step();
     sim.timers().reset();

@@ -46,8 +46,10 @@ struct Params {
   lesdem::dem::Sleeping sleep{};
   double d_spread = 0.0;  // diameters uniform in d (1 -+ d_spread); the experiments' beads: 0.4-0.6 mm = 0.2
   double dem_dt = 5e-6;
-  // pile
+  // pile (piles > 1: a spanwise train of them, each `grains` grains centred in its own
+  // lz / piles strip: the field preset)
   long long grains = 40000;
+  int piles = 1;
   double pile_radius = 0.025, pile_x = 0.05;  // m, centre from the inlet
   double pour_packing = 0.33;                 // solid fraction of the random fill before settling
   // The paper: grains leave at the outlet, none enter. recirculate = 1 makes the grains
@@ -87,12 +89,16 @@ std::vector<std::pair<std::string, std::string>> preset_list() {
           {"reduced", "same grains, fluid and Shields number (case 1), R = 12.5 mm pile of 5,000 grains, "
                       "0.14 x 0.025 x 0.06 m channel, 56 x 48 x 48 wall-resolved cells (default)"},
           {"paper-case1", "the paper's case 1: Re = 14,700, 0.3 x 0.05 x 0.16 m, 150 x 150 x 160, 40,000 grains, R = 25 mm"},
-          {"paper-case2", "the paper's case 2: Re = 18,200, same domain and grains"}};
+          {"paper-case2", "the paper's case 2: Re = 18,200, same domain and grains"},
+          {"field", "a dune field for MPI runs: the reduced channel widened spanwise to 20 of its widths (1.2 m, 960 planes, "
+                    "2.6 M cells) with one reduced pile in each, 100,000 grains (`--set piles=N`: N of them)"}};
 }
 
 Params make_preset(const lesdem::io::CommandLine& cl) {
   Params p;
   p.preset = cl.preset();
+  // Read first: the field preset's width follows it.
+  p.piles = static_cast<int>(cl.get_int("piles", p.preset == "field" ? 20LL : 1LL, 1LL, 4096LL));
   if (p.preset == "smoke") {
     p.lx = 0.04, p.ly = 0.016, p.lz = 0.03;
     p.nx = 10, p.ny = 16, p.nz = 12;
@@ -106,7 +112,7 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
     p.expected_tc = 0.5;
     p.checkpoint_minutes = 0.0;
     p.fixed_bed = 0.01;
-  } else if (p.preset == "reduced") {
+  } else if (p.preset == "reduced" || p.preset == "field") {
     // Case 1's u* (Shields 0.04) in a channel half as high: Re_tau = u* delta / nu = 210,
     // bulk velocity from the log law (U+ ~ 16.2); first cell at y+ ~ 1. An R = 12.5 mm pile
     // (N = 40,000 (12.5/25)^3): R = 10 mm dunes dissolve before their shape settles.
@@ -128,6 +134,13 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
     p.expected_tc = 1.5;
     p.checkpoint_minutes = 5.0;
     p.fixed_bed = 0.3;
+    if (p.preset == "field") {
+      // The weak-scaling case of the MPI runs: the reduced channel repeated spanwise, one pile
+      // per 0.06 m strip; the reduced seed repeated as many times starts its flow (its copies
+      // drift apart in the 0.5 s after it and over the different piles).
+      p.lz *= p.piles, p.nz *= p.piles;
+      p.fixed_bed = 0.0;
+    }
   } else if (p.preset == "paper-case1" || p.preset == "paper-case2") {
     const bool c1 = p.preset == "paper-case1";
     p.u_bulk = c1 ? 0.294 : 0.364;
@@ -189,7 +202,8 @@ Params make_preset(const lesdem::io::CommandLine& cl) {
     throw lesdem::Error("--set forces", p.forces, "paper with equations=volume-averaged (the lift is built for the single-phase scene)");
   // The pile inside the channel (its radius checked before its place).
   if (2 * p.pile_radius >= p.lx) throw lesdem::Error("pile_radius", lesdem::detail::to_text(p.pile_radius), "< lx / 2");
-  if (2 * p.pile_radius >= p.lz) throw lesdem::Error("pile_radius", lesdem::detail::to_text(p.pile_radius), "< lz / 2");
+  if (2 * p.pile_radius * p.piles >= p.lz)
+    throw lesdem::Error("pile_radius", lesdem::detail::to_text(p.pile_radius), "< lz / (2 piles) (" + lesdem::detail::to_text(p.lz / (2.0 * p.piles)) + " m)");
   lesdem::require_in_range("pile_x", p.pile_x, p.pile_radius, p.lx - p.pile_radius);
   return p;
 }
@@ -217,7 +231,7 @@ lesdem::io::JsonObject parameters_json(const Params& p) {
   j.set("d", p.d).set("rho_p", p.rho_p).set("youngs", p.youngs).set("poisson", p.poisson);
   j.set("restitution", p.restitution).set("friction", p.friction).set("wall_friction", p.wall_friction);
   j.set("pour_wall_friction", p.pour_wall_friction).set("rolling", p.rolling).set("wall_rolling", p.wall_rolling).set("dem_dt", p.dem_dt);
-  j.set("grains", p.grains).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
+  j.set("grains", p.grains).set("piles", p.piles).set("pile_radius", p.pile_radius).set("pile_x", p.pile_x).set("t_pour", p.t_pour);
   j.set("t_spinup", p.t_spinup).set("spinup_seed", p.spinup_seed).set("t_after_seed", p.t_after_seed).set("frame_dt", p.frame_dt).set("flux_interval", p.flux_interval);
   j.set("recirculate", p.recirculate).set("d_spread", p.d_spread);
   j.set("bed_bin", p.bed_bin).set("threshold", p.threshold).set("cfl", p.cfl).set("seed", p.seed);

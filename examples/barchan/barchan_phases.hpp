@@ -30,23 +30,32 @@
 namespace lesdem::examples::barchan {
 
 /// The pile's grains: a random fill of a cone with the pour's packing (p.pour_packing); what
-/// does not fit rains from a column above it.
+/// does not fit rains from a column above it. p.piles > 1: one such pile centred in each of
+/// p.piles equal spanwise strips, each with its own random numbers.
 template <class Grains>
 void fill_pile(Grains& grains, const Params& p, bool quiet) {
   const double vp = std::numbers::pi * p.d * p.d * p.d / 6.0;
   const double h_fill = 3.0 * static_cast<double>(p.grains) * vp / (p.pour_packing * std::numbers::pi * p.pile_radius * p.pile_radius);
-  const Cone cone{Vec3(p.pile_x, 0.0, 0.5 * p.lz), p.pile_radius, std::min(h_fill, 0.9 * p.ly)};
   const dem::insertion::Diameters diameters{p.d * (1.0 - p.d_spread), p.d * (1.0 + p.d_spread)};
   const auto n = static_cast<std::size_t>(p.grains);
-  auto spheres = dem::insertion::random_fill(cone, n, diameters, static_cast<std::uint64_t>(p.seed), {}, 200000);
-  if (spheres.size() < n) {
-    const dem::insertion::Cylinder col{Vec3(p.pile_x, 0.0, 0.5 * p.lz), 0.6 * p.pile_radius, cone.height, 0.95 * p.ly};
-    auto more = dem::insertion::random_fill(col, n - spheres.size(), diameters, static_cast<std::uint64_t>(p.seed + 1), spheres, 200000);
-    spheres.insert(spheres.end(), more.begin(), more.end());
+  double height = 0.0;
+  for (int q = 0; q < p.piles; ++q) {
+    const double zc = (q + 0.5) * p.lz / p.piles;
+    const auto seed = static_cast<std::uint64_t>(p.seed + 2 * q);
+    const Cone cone{Vec3(p.pile_x, 0.0, zc), p.pile_radius, std::min(h_fill, 0.9 * p.ly)};
+    auto spheres = dem::insertion::random_fill(cone, n, diameters, seed, {}, 200000);
+    if (spheres.size() < n) {
+      const dem::insertion::Cylinder col{Vec3(p.pile_x, 0.0, zc), 0.6 * p.pile_radius, cone.height, 0.95 * p.ly};
+      auto more = dem::insertion::random_fill(col, n - spheres.size(), diameters, seed + 1, spheres, 200000);
+      spheres.insert(spheres.end(), more.begin(), more.end());
+    }
+    for (const auto& s : spheres) grains.add_grain(s.centre, s.radius, p.rho_p);
+    height = cone.height;
   }
-  for (const auto& s : spheres) grains.add_grain(s.centre, s.radius, p.rho_p);
   const auto added = grains.comm().sum(static_cast<std::int64_t>(grains.size()));  // over the ranks of a split scene
-  if (!quiet) std::cerr << "lesdem-barchan: " << added << " grains in a cone fill " << cone.height * 1e3 << " mm high\n";
+  if (!quiet)
+    std::cerr << "lesdem-barchan: " << added << " grains in " << (p.piles > 1 ? std::to_string(p.piles) + " cone fills " : "a cone fill ")
+              << height * 1e3 << " mm high\n";
 }
 
 /// The spin-up of the preset's channel into `file` (a given spinup_from is reused as it is).

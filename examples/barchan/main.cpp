@@ -4,7 +4,8 @@
 // measurements of its Section IV. Phases: (1) single-phase LES spin-up (checkpoint, reused),
 // (2) pile poured in still water (coupled solver, fluid at rest), (3) turbulent field
 // imposed, coupled run through lesdem::run (grains leave at the outlet, fluid periodic),
-// (4) fixed bed. Presets: smoke, reduced (default), paper-case1, paper-case2. README.md
+// (4) fixed bed. Presets: smoke, reduced (default), paper-case1, paper-case2, field (a
+// spanwise train of reduced piles, for MPI runs). Under mpirun every phase runs over z slabs. README.md
 // beside this file documents them; the measurements live in the headers beside it.
 #include <algorithm>
 #include <cmath>
@@ -130,7 +131,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Comm comm = {}) {
   const ld::ProgressOptions popt = ranks.progress({cl.quiet() ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
   const double l_drag = p.rho_p / p.rho_f * p.d;
   if (!quiet)
-    std::cerr << "lesdem-barchan " << p.preset << ": " << p.nx << " x " << p.ny << " x " << p.nz << " cells, " << p.grains
+    std::cerr << "lesdem-barchan " << p.preset << ": " << p.nx << " x " << p.ny << " x " << p.nz << " cells, " << p.grains * p.piles
               << " grains, R = " << p.pile_radius * 1e3 << " mm, threads " << ld::max_threads() << ", ranks " << ranks.size() << "\n";
   auto make_spun_fluid = [&] { return make_fluid<typename Scene::fluid_type>(p, p.u_bulk, comm); };
 
@@ -296,7 +297,7 @@ static int run_main(int argc, char** argv) {
       argc, argv, "reduced", "out/barchan", "lesdem-barchan: CFD-DEM barchan dune from a conical pile (Alvarez & Franklin 2020)",
       bx::preset_list(),
       "\nkeys for --set: lx ly lz nx ny nz expansion_ratio first_cell u_bulk u_tau_guess cw cfl max_fluid_dt\n"
-      "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
+      "  rolling wall_rolling friction wall_friction pour_wall_friction restitution youngs d_spread dem_dt grains piles pile_radius pile_x pour_packing t_pour t_hold t_spinup t_end\n"
       "  frame_dt flux_interval vtk_dt vtk_fluid_dt bed_bin threshold checkpoint_minutes max_wall_minutes\n"
       "  expected_tc fixed_bed fixed_bed_mass seed spinup_from spinup_seed t_after_seed write_seed recirculate equations forces\n"
       "  scene (paper | cfdem) min_void_fraction drag_response (parcel | held) added_mass (full | fluid)\n"

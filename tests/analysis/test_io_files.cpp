@@ -412,7 +412,7 @@ TEST_CASE("a channel flow's .vtr holds its face velocities averaged to the cells
 #include "lesdem/fluid/sgs/wale.hpp"
 #include "lesdem/grid/stretching/geometric_stretching.hpp"
 
-TEST_CASE("a flow seed gives a fresh flow of the same grid its velocity to single precision, and refuses another grid",
+TEST_CASE("a flow seed gives a fresh flow of the same grid, or of one it repeats spanwise, its velocity to single precision, and refuses another grid",
           "[analysis][io][seed]") {
   using Grid = lesdem::grid::ChannelGrid<lesdem::grid::GeometricStretching>;
   namespace fl = lesdem::fluid;
@@ -453,4 +453,24 @@ TEST_CASE("a flow seed gives a fresh flow of the same grid its velocity to singl
   w.put("time", 1.0);
   w.write(not_seed);
   CHECK_THROWS_AS(lesdem::io::flow_seed_matches(not_seed, other), lesdem::Error);
+
+  // A channel three times as wide (18 planes over 0.06 m) takes the seed repeated spanwise,
+  // its ghost planes the periodic images; a width that is not a whole number of seeds is refused.
+  Flow wide(Grid(0.04, 0.02, 0.06, 8, 12, 18, lesdem::grid::GeometricStretching{1.1}), water, {}, {});
+  REQUIRE(lesdem::io::flow_seed_matches(f, wide));
+  lesdem::io::read_flow_seed(f, wide);
+  double worst = 0.0;
+  for (int k = -1; k <= 18; ++k)
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const int ks = (k + 6) % 6;  // the seed's plane (a developed field's ghosts are its periodic images)
+        worst = std::max({worst, std::abs(wide.u()(i, j, k) - developed.u()(i, j, ks)), std::abs(wide.w()(i, j, k) - developed.w()(i, j, ks)),
+                          std::abs(wide.v()(i, j + 1, k) - developed.v()(i, j + 1, ks))});
+      }
+  CHECK(worst <= 1e-7);  // m/s: float rounding of ~0.2 m/s
+  Flow odd(Grid(0.04, 0.02, 0.05, 8, 12, 15, lesdem::grid::GeometricStretching{1.1}), water, {}, {});  // 2.5 seeds
+  CHECK_FALSE(lesdem::io::flow_seed_matches(f, odd));
+  Flow stretched(Grid(0.04, 0.02, 0.05, 8, 12, 12, lesdem::grid::GeometricStretching{1.1}), water, {}, {});  // 2 x the planes, not the length
+  CHECK_FALSE(lesdem::io::flow_seed_matches(f, stretched));
+  CHECK_THROWS_WITH(lesdem::io::read_flow_seed(f, stretched), Catch::Contains("repeats spanwise"));
 }

@@ -5,9 +5,10 @@
 #   ranks gives the same summary to 1e-9 relative (every number but wall times; measured: equal
 #   to the 10 digits written) and the same files, with per-rank spin-up and state files;
 # - the whole smoke preset at 2 ranks completes; its pile (after a 30 ms pour, 6,000 DEM steps of
-#   falling grains) matches the serial one to 1e-3 relative (measured 1.4e-5: a granular pour
-#   amplifies the summation-order differences of the first steps, as it does for any change of
-#   1e-15 in a grain's velocity; the later dune differs as two realisations of it do);
+#   falling grains) matches the serial one to 1e-3 relative (measured 1.4e-5 in height: a
+#   granular pour amplifies the summation-order differences of the first steps, as it does a
+#   change of Young's modulus by 1e-15 in a serial run, 6e-6; the later dune differs as two
+#   realisations of it do);
 # - a 2-rank run stopped at 3 ms and resumed from its per-rank states equals the straight run
 #   (dune, flux, fixed-bed profiles, final bed map byte for byte);
 # - a resume at another rank count is refused naming the missing file; the options a split run
