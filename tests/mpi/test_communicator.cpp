@@ -92,3 +92,19 @@ TEST_CASE("communicators reject bad ranks, tags and sizes with lesdem::Error", "
   std::vector<double> three(3);
   CHECK_THROWS_WITH(comm.sendrecv(short_buf, comm.rank(), three, comm.rank(), 1), Catch::Contains("values received"));
 }
+
+TEST_CASE("Mpi counts what it sends: messages to other ranks and their bytes, collectives", "[mpi][communicator]") {
+  const parallel::Mpi comm;
+  parallel::Mpi::traffic() = {};
+  const int next = (comm.rank() + 1) % comm.size(), prev = (comm.rank() + comm.size() - 1) % comm.size();
+  std::vector<double> out(5, 1.0), in(5);
+  comm.sendrecv(out, next, in, prev, 3);  // to another rank unless alone
+  comm.sendrecv(out, comm.rank(), in, comm.rank(), 4);  // to itself: a copy, not counted
+  const double s = comm.sum(1.0);
+  const parallel::MpiTraffic t = parallel::Mpi::traffic();
+  CHECK(s == comm.size());
+  CHECK(t.messages == (comm.size() > 1 ? 1 : 0));
+  CHECK(t.bytes == (comm.size() > 1 ? 40 : 0));
+  CHECK(t.collectives == (comm.size() > 1 ? 1 : 0));  // one rank reduces nothing
+  CHECK(t.all_to_all == 0);
+}

@@ -19,6 +19,18 @@
 
 namespace lesdem::parallel {
 
+/// What this process has sent through parallel::Mpi, every handle counting into it: the
+/// communication volumes of a step (bench/mpi's scaling programs print them per interval and
+/// scripts/scaling projects from them), never read by the computation.
+struct MpiTraffic {
+  std::int64_t messages = 0;          ///< point-to-point messages to another rank (sendrecv)
+  std::int64_t bytes = 0;             ///< their payload, bytes
+  std::int64_t collectives = 0;       ///< reductions and gathers (sum, max, sum_in_place)
+  std::int64_t collective_bytes = 0;  ///< this rank's contribution to them, bytes
+  std::int64_t all_to_all = 0;        ///< all-to-all exchanges (FFTW-MPI's transposes, counted by the solver)
+  std::int64_t all_to_all_bytes = 0;  ///< what this rank sends to the others in them, bytes
+};
+
 /// An MPI communicator. MPI errors abort (MPI's default handler, MPI_ERRORS_ARE_FATAL): a
 /// failed collective leaves no rank a state to continue from.
 class Mpi {
@@ -40,11 +52,17 @@ class Mpi {
   }
 
   MPI_Comm native() const { return comm_; }  ///< the wrapped communicator, for MPI and FFTW-MPI calls
+  /// This process's traffic so far (reset it by assigning `MpiTraffic{}`).
+  static MpiTraffic& traffic() {
+    static MpiTraffic t;
+    return t;
+  }
   int rank() const { return rank_; }        ///< this rank, in [0, size())
   int size() const { return size_; }        ///< ranks in the communicator
 
   /// Sum over all ranks, added in rank order (the same bits on every rank, run after run).
   double sum(double x) const {
+    collective(sizeof x);
     std::vector<double> all(static_cast<std::size_t>(size_));
     MPI_Allgather(&x, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
     double s = 0.0;
@@ -53,18 +71,21 @@ class Mpi {
   }
   /// Exact sum over all ranks.
   std::int64_t sum(std::int64_t n) const {
+    collective(sizeof n);
     std::int64_t s = 0;
     MPI_Allreduce(&n, &s, 1, MPI_INT64_T, MPI_SUM, comm_);
     return s;
   }
   /// Maximum over all ranks.
   double max(double x) const {
+    collective(sizeof x);
     double m = 0.0;
     MPI_Allreduce(&x, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
     return m;
   }
   /// Maximum over all ranks.
   std::int64_t max(std::int64_t n) const {
+    collective(sizeof n);
     std::int64_t m = 0;
     MPI_Allreduce(&n, &m, 1, MPI_INT64_T, MPI_MAX, comm_);
     return m;
@@ -74,6 +95,7 @@ class Mpi {
   /// a few scalars, not for fields.
   void sum_in_place(std::span<double> xs) const {
     const int n = count("parallel::Mpi::sum_in_place size", xs.size());
+    collective(xs.size_bytes());
     std::vector<double> all(static_cast<std::size_t>(n) * static_cast<std::size_t>(size_));
     MPI_Allgather(xs.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, comm_);
     for (int i = 0; i < n; ++i) {
@@ -98,6 +120,7 @@ class Mpi {
     if (tag < 0 || tag > 32767) throw Error("parallel::Mpi::sendrecv tag", std::to_string(tag), "[0, 32767]");
     const int ns = count("parallel::Mpi::sendrecv send size", send.size());
     const int nr = count("parallel::Mpi::sendrecv recv size", recv.size());
+    if (dest != rank_) ++traffic().messages, traffic().bytes += static_cast<std::int64_t>(send.size_bytes());
     MPI_Status status;
     MPI_Sendrecv(send.data(), ns, MPI_DOUBLE, dest, tag, recv.data(), nr, MPI_DOUBLE, source, tag, comm_, &status);
     int got = 0;
@@ -108,6 +131,9 @@ class Mpi {
   }
 
  private:
+  void collective(std::size_t bytes) const {
+    if (size_ > 1) ++traffic().collectives, traffic().collective_bytes += static_cast<std::int64_t>(bytes);
+  }
   void require_rank(const char* what, int r) const {
     if (r < 0 || r >= size_) throw Error(what, std::to_string(r), "[0, " + std::to_string(size_ - 1) + "]");
   }

@@ -163,6 +163,11 @@ class SlabFftTridiagonal {
     fftw_execute(fft_->forward);
     tridiagonal(f);
     fftw_execute(fft_->backward);
+    if (comm_.size() > 1) {  // two transposes, each sending the others all but 1/P of this rank's spectral data
+      auto& t = parallel::Mpi::traffic();
+      const auto mine = static_cast<std::int64_t>(slab_.nz) * nh_ * ny_ * 16;
+      t.all_to_all += 2, t.all_to_all_bytes += 2 * (mine - mine / comm_.size());
+    }
     parallel_for("lesdem::fluid::poisson::slab_unpack", 0, slab_.nz, [&](std::ptrdiff_t k) {
       for (int j = 0; j < ny_; ++j) {
         double* dst = &phi(0, j, static_cast<int>(k));
