@@ -125,6 +125,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Comm comm = {}) {
   const fs::path out = cl.out();
   std::error_code made;
   fs::create_directories(out, made);  // every rank: one may find it made by another
+  if (!fs::is_directory(out)) throw ld::Error("--out", out.string(), "a directory that can be created (" + made.message() + ")");
   const bool quiet = cl.quiet() || !ranks.root(), resuming = !cl.resume().empty();
   const fs::path resume_dir = resuming ? fs::path(cl.resume()) : fs::path(), state_file = out / ranks.own_file("state.bin"),
                  pile_file = out / "pile.bin";
