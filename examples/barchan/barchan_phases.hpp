@@ -23,7 +23,7 @@
 #include "dune_study.hpp"
 #include "horn_grains.hpp"
 #include "phases.hpp"
-#include "ranks.hpp"
+#include "grains_on_root.hpp"
 #include "run_record.hpp"
 #include "spinup.hpp"
 
@@ -104,7 +104,7 @@ void pour_and_impose(Scene& sim, All& all, const Params& p, RunRecord& rec, cons
   if (p.pour_wall_friction >= 0) pour_law.wall_friction = p.pour_wall_friction, grains.set_law(pour_law);
   run_phase(sim, p.t_pour, p.preset + " pour", popt, [&](Scene&) { return "max speed " + detail::num(grains.max_speed(), "%.4g") + " m/s"; });
   rec.pour_wall = wall_seconds() - w0;
-  all.refresh();
+  all.refresh(), all.refresh_outflow();
   if (root) {
     io::CheckpointWriter w;
     save_grains(w, "pile", all);
@@ -168,10 +168,11 @@ void record_costs(Outcome& o, Scene& sim, double sec_per_sim_sec, double median_
 /// Writes the run's state file: the scene, the measurements and the run's record, with the
 /// choices a resume must repeat (check_resumable). Over MPI ranks each rank writes its own
 /// (its part of the scene); the root's also holds the grains' public state from `all` and the
-/// measurements (`study`, null on the other ranks).
+/// measurements (`study`, null on the other ranks). Every rank calls it.
 template <class Scene, class All>
-void save_run_state(const std::filesystem::path& file, const Params& p, const Scene& sim, const All& all, const DuneStudy* study,
+void save_run_state(const std::filesystem::path& file, const Params& p, const Scene& sim, All& all, const DuneStudy* study,
                     const RunRecord& rec, double coupled_wall) {
+  all.refresh_outflow();  // every rank: the record is gathered only to be written
   io::CheckpointWriter w;
   w.put("barchan/preset", p.preset);
   w.put("barchan/recirculate", static_cast<std::int64_t>(p.recirculate ? 1 : 0));

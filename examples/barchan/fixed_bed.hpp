@@ -21,7 +21,7 @@
 #include "lesdem/io/csv.hpp"
 #include "lesdem/stepper/run.hpp"
 #include "example_support.hpp"
-#include "ranks.hpp"
+#include "grains_on_root.hpp"
 
 namespace lesdem::examples::barchan {
 

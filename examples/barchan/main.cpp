@@ -22,6 +22,7 @@
 #include "dune_study.hpp"
 #include "example_support.hpp"
 #include "fixed_bed.hpp"
+#include "grains_on_root.hpp"
 #include "horn_grains.hpp"
 #include "mpi_main.hpp"
 #include "ranks.hpp"

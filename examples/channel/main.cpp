@@ -24,6 +24,7 @@
 #include "channel_dns.hpp"
 #include "example_support.hpp"
 #include "mpi_main.hpp"
+#include "ranks.hpp"
 
 namespace fs = std::filesystem;
 namespace ld = lesdem;
@@ -166,7 +167,6 @@ template <class Sgs, class Comm = ld::parallel::Serial>
 int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs, Comm comm = {}) {
   using Flow = ld::fluid::ChannelFlow<Grid, Sgs, ld::fluid::forcing::ConstantFlowRate, Scheme, ld::fluid::poisson::DefaultFft,
                                       ld::fluid::equations::Incompressible, Comm>;
-  constexpr bool distributed = !std::same_as<Comm, ld::parallel::Serial>;
   const bool root = comm.rank() == 0;
   Grid grid(p.lx, p.ly, p.lz, p.nx, p.ny, p.nz, ld::grid::GeometricStretching{p.expansion_ratio, p.first_cell});
   Flow flow(grid, ld::fluid::FluidProperties{p.rho, p.nu}, sgs, ld::fluid::forcing::ConstantFlowRate{p.u_bulk}, {}, comm);
@@ -179,8 +179,7 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs, Comm comm = {})
   fs::create_directories(out, made);  // every rank: one may find it made by another
   if (!fs::is_directory(out)) throw ld::Error("output directory", out.string(), "a directory that can be created");
   // One checkpoint file per rank in a distributed run, restored at the same rank count.
-  const std::string ckpt_name = distributed ? "checkpoint.rank" + std::to_string(comm.rank()) + "of" + std::to_string(comm.size()) + ".bin"
-                                            : std::string("checkpoint.bin");
+  const fs::path ckpt_name = ld::examples::Ranks<Comm>(comm).own_file("checkpoint.bin");
   const fs::path ckpt = out / ckpt_name;
   const double t_end = p.t_spinup + p.t_average;
   // The checkpoint holds the flow (fields, forcing, statistics) and the run's own record: the

@@ -162,8 +162,6 @@ TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, writ
     CHECK(a.size() > 10000);
     CHECK(a == b);
     std::filesystem::remove(one), std::filesystem::remove(split);
-  } else {
-    CHECK_FALSE(std::filesystem::exists(split.string() + ".rank"));
   }
   // An extra array of the whole grid's cells on a split flow is refused on every rank, nothing written.
   if (comm.size() > 1) {

@@ -183,7 +183,7 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
   // A fault found on one rank stops every rank (the others would wait in the exchange).
   std::string fault, value, accepted;
   auto stop_if_any = [&]() {
-    if (comm.max(std::int64_t{fault.empty() ? 0 : 1}) == 0) return;
+    if (!parallel::any_rank(comm, !fault.empty())) return;
     if (fault.empty()) throw Error("dem::migrate (a fault on another rank)", "see that rank's error", "every grain within reach");
     throw Error(fault, value, accepted);
   };

@@ -300,7 +300,7 @@ class System {
     ++steps_;
     if (check) check_sleep();
     bool remove = cfg_.outflow.enabled && moved.lead > cfg_.outflow.position;
-    if (distributed_) remove = comm_.max(std::int64_t{remove}) != 0;  // its rebuild is every rank's
+    if (distributed_) remove = parallel::any_rank(comm_, remove);  // its rebuild is every rank's
     end_of_step(remove);
   }
 

@@ -4,7 +4,6 @@
 // stores one, and any further cell arrays the caller has (a void fraction, say).
 #pragma once
 #include <cstddef>
-#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -51,7 +50,7 @@ void write_flow_vtr(const std::filesystem::path& path, const Flow& flow, const s
       for (const auto& a : extra)
         if (std::string(a.vtk_type()) != "Float64" || a.tuples() != cells)
           fault = "VTK array '" + a.name() + "' over ranks: " + std::to_string(a.tuples()) + " " + a.vtk_type() + " tuples";
-      if (comm.max(static_cast<std::int64_t>(fault.empty() ? 0 : 1)) > 0)
+      if (parallel::any_rank(comm, !fault.empty()))
         throw Error(fault.empty() ? "write_flow_vtr extra arrays (another rank's)" : fault, "refused",
                     "Float64, one tuple per cell of this rank's planes");
       auto gather = [&](std::span<const double> mine) { return parallel::gather_to_root(comm, mine); };

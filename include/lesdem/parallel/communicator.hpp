@@ -31,4 +31,12 @@ concept Communicator =
       { c.sendrecv(in, r, xs, r, r) } -> std::same_as<void>;  // send to one rank, receive from another
     };
 
+/// True on every rank when `yes` is true on any: a fault or a decision one rank finds (a grain
+/// out of reach, a non-finite field, a wall clock past its mark) made every rank's, so that
+/// none is left waiting in the next collective. Collective.
+template <Communicator Comm>
+bool any_rank(const Comm& comm, bool yes) {
+  return comm.max(static_cast<std::int64_t>(yes ? 1 : 0)) > 0;
+}
+
 }  // namespace lesdem::parallel

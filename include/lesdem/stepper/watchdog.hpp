@@ -4,13 +4,13 @@
 // run cleanly with the reason (RunStopped) so the driver can write a final checkpoint.
 #pragma once
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <string>
 
 #include "lesdem/core/error.hpp"
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/dem/field.hpp"
+#include "lesdem/parallel/communicator.hpp"
 #include "lesdem/parallel/serial.hpp"
 
 namespace lesdem {
@@ -124,7 +124,7 @@ class Watchdog {
   template <class Comm>
   static void stop_if_any(const Comm& comm, const std::string& fault) {
     const bool here = !fault.empty();
-    if (comm.max(static_cast<std::int64_t>(here ? 1 : 0)) == 0) return;
+    if (!parallel::any_rank(comm, here)) return;
     if (comm.size() == 1) throw RunStopped(fault);
     throw RunStopped(here ? fault + " (rank " + std::to_string(comm.rank()) + ")" : "a fault on another rank (named in that rank's message)");
   }
