@@ -13,6 +13,9 @@ function(lesdem_add_test_area name label)
   target_compile_options(${name} PRIVATE -Werror)
   target_compile_definitions(${name} PRIVATE LESDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # common/ helpers
+  if(LESDEM_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
 endfunction()
 
@@ -26,6 +29,14 @@ foreach(area IN ITEMS io grid fluid dem coupling stepper analysis stability fail
   endif()
   add_subdirectory(${area})
 endforeach()
+
+# The unit-test areas, as one target that CI builds under the sanitizers: make builds the
+# goals of one `--target a b c` list one after another, each of them (one unity translation
+# unit) on one core; the dependencies of a single target are built in parallel.
+add_custom_target(lesdem_unit_tests)
+add_dependencies(lesdem_unit_tests lesdem_tests_core lesdem_tests_io lesdem_tests_grid lesdem_tests_fluid lesdem_tests_dem
+  lesdem_tests_dem_checksum lesdem_tests_coupling lesdem_tests_stepper lesdem_tests_analysis lesdem_tests_stability
+  lesdem_tests_barchan)
 
 add_subdirectory(consumer)
 if(LESDEM_WITH_MPI)

@@ -35,23 +35,23 @@
 using namespace lesdem;
 namespace cp = lesdem::coupling;
 
-using Grid = grid::ChannelGrid<grid::UniformStretching>;
-using StillFluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
-using Grains = dem::System<dem::contact::HertzMindlin>;
+using UniformGrid = grid::ChannelGrid<grid::UniformStretching>;
+using StillFluid = fluid::ChannelFlow<UniformGrid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient>;
+using HertzGrains = dem::System<dem::contact::HertzMindlin>;
 
 namespace {
 StillFluid still_fluid(double lx = 0.02, double ly = 0.04, double lz = 0.02, int nx = 8, int ny = 16, int nz = 8) {
-  return StillFluid(Grid(lx, ly, lz, nx, ny, nz), fluid::FluidProperties{1000.0, 1e-6},
+  return StillFluid(UniformGrid(lx, ly, lz, nx, ny, nz), fluid::FluidProperties{1000.0, 1e-6},
                     fluid::sgs::None{}, fluid::forcing::ConstantPressureGradient{.acceleration = 0.0});
 }
-Grains box_grains(double lx, double ly, double lz, Vec3 g = Vec3(0, -9.81, 0)) {
+HertzGrains box_grains(double lx, double ly, double lz, Vec3 g = Vec3(0, -9.81, 0)) {
   dem::SystemConfig cfg;
   cfg.domain.lo = Vec3::Zero();
   cfg.domain.hi = Vec3(lx, ly, lz);
   cfg.domain.periodic = {true, false, true};
   cfg.gravity = g;
   cfg.allow_unsafe_dt = true;  // no contacts in these scenes
-  return Grains(dem::contact::HertzMindlin{}, cfg);
+  return HertzGrains(dem::contact::HertzMindlin{}, cfg);
 }
 template <class S>
 double fluid_momentum(const S& fl, int comp) {
@@ -66,7 +66,7 @@ double fluid_momentum(const S& fl, int comp) {
       }
   return fl.properties().density * s;
 }
-double grain_momentum(const Grains& gr, int comp) {
+double grain_momentum(const HertzGrains& gr, int comp) {
   double s = 0;
   for (std::size_t i = 0; i < gr.size(); ++i)
     s += gr.particles().get<dem::field::Mass>(i) * gr.particles().get<dem::field::Velocity>(i)[comp];
@@ -74,7 +74,7 @@ double grain_momentum(const Grains& gr, int comp) {
 }
 // The stiff two-way cases' cloud: 512 grains of 0.48 mm filling two rows of 2 mm cells
 // (x, z in [0, 4 mm], y in [6, 10] mm), all moving at 0.01 m/s along x.
-void add_dense_cloud(Grains& g) {
+void add_dense_cloud(HertzGrains& g) {
   for (int a = 0; a < 8; ++a)
     for (int b = 0; b < 8; ++b)
       for (int c = 0; c < 8; ++c)
@@ -85,7 +85,7 @@ void add_dense_cloud(Grains& g) {
 using SettlingForces = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient>;
 
 TEST_CASE("a single bead reaches the closure's terminal velocity within 1%", "[coupling][stepper][settling]") {
-  using Scene = CoupledStepper<StillFluid, Grains, cp::OneWay<cp::voidfraction::Centre, SettlingForces>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::OneWay<cp::voidfraction::Centre, SettlingForces>>;
   Scene sim([] { return still_fluid(); }, box_grains(0.02, 0.04, 0.02), {}, StepperConfig{.dem_dt = 1e-4, .fluid_dt = 1e-3});
   sim.grains().add_grain(Vec3(0.01, 0.035, 0.01), 2.5e-4, 2500.0);
   sim.run_until(0.25);
@@ -98,7 +98,7 @@ TEST_CASE("a single bead reaches the closure's terminal velocity within 1%", "[c
 TEST_CASE("stiff drag (response time dt_fluid / 100) is stable and relaxes to the exact Stokes velocity",
           "[coupling][stepper][stability]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::PressureGradient>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::OneWay<cp::voidfraction::Centre, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::OneWay<cp::voidfraction::Centre, F>>;
   const double d = 2e-5, rho_p = 2500.0;
   const double tau = rho_p * d * d / (18.0 * 1e-3);  // 5.6e-5 s
   const double dt = 100.0 * tau;
@@ -118,7 +118,7 @@ TEST_CASE("stiff drag (response time dt_fluid / 100) is stable and relaxes to th
 
 TEST_CASE("two-way exchange conserves streamwise and spanwise momentum to round-off", "[coupling][stepper][momentum]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
   Scene sim([] { return still_fluid(0.02, 0.04, 0.02, 10, 40, 10); }, box_grains(0.02, 0.04, 0.02, Vec3::Zero()), {},
             StepperConfig{.dem_dt = 2e-4, .fluid_dt = 1e-3});
   // A dense cloud in the channel centre moving through still water.
@@ -139,7 +139,7 @@ TEST_CASE("two-way exchange conserves streamwise and spanwise momentum to round-
 TEST_CASE("stiff two-way drag in a dense cloud relaxes without overshoot and conserves momentum",
           "[coupling][stepper][stability]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Centre, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::TwoWay<cp::voidfraction::Centre, F>>;
   // 2 mm cells; 512 grains of 0.48 mm filling two rows of cells: solid fraction 0.47, grain to
   // fluid mass ratio 2.2 there. Stokes response 1/k = 0.032 s; k dt_fluid = 6: an explicit
   // exchange would amplify the slip by |1 - (1 - e^-6)(1 + 2.2)| = 2.2 per step.
@@ -169,7 +169,7 @@ TEST_CASE("stiff two-way drag in a dense cloud relaxes without overshoot and con
 
 TEST_CASE("Stokes-regime start-up with added mass follows the analytic exponential", "[coupling][stepper][added_mass]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::PressureGradient, cp::force::AddedMass>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::OneWay<cp::voidfraction::Centre, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::OneWay<cp::voidfraction::Centre, F>>;
   const double d = 1e-4, rho_p = 2500.0, rho_f = 1000.0, mu = 1e-3;
   const double V = M_PI * d * d * d / 6, m = rho_p * V;
   const double tau = (m + 0.5 * rho_f * V) / (3 * M_PI * mu * d);  // response time with added mass
@@ -187,13 +187,13 @@ TEST_CASE("Stokes-regime start-up with added mass follows the analytic exponenti
 
 TEST_CASE("a resting grain layer in still water stays at rest and leaves the water still", "[coupling][stepper][rest]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::Gidaspow>, cp::force::PressureGradient, cp::force::ViscousStress>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
   // A 4 x 4 layer of grains on the floor (a plane wall at y = 0), buoyancy from the fluid.
   dem::SystemConfig cfg;
   cfg.domain.hi = Vec3(0.004, 0.016, 0.004);
   cfg.domain.periodic = {true, false, true};
   cfg.walls = {dem::PlaneWall::floor(0.0)};
-  Scene sim([] { return still_fluid(0.004, 0.016, 0.004, 4, 16, 4); }, Grains(dem::contact::HertzMindlin{}, cfg), {},
+  Scene sim([] { return still_fluid(0.004, 0.016, 0.004, 4, 16, 4); }, HertzGrains(dem::contact::HertzMindlin{}, cfg), {},
             StepperConfig{.dem_dt = 5e-6, .fluid_dt = 5e-4});
   // Buoyant weight of a grain and its Hertz equilibrium overlap on the wall (E* = E/(1-nu^2) for
   // a rigid-like wall of the same material: E* = E / (2 (1 - nu^2))).
@@ -210,14 +210,14 @@ TEST_CASE("a resting grain layer in still water stays at rest and leaves the wat
 }
 
 TEST_CASE("what a scene leaves out does not exist", "[coupling][stepper][static]") {
-  using PureDem = CoupledStepper<NoFluid, Grains, NoCoupling>;
+  using PureDem = CoupledStepper<NoFluid, HertzGrains, NoCoupling>;
   using PureLes = CoupledStepper<StillFluid, NoGrains, NoCoupling>;
   STATIC_REQUIRE(std::is_empty_v<PureDem::engine_type>);
   STATIC_REQUIRE(std::is_empty_v<NoFluid>);
-  STATIC_REQUIRE(sizeof(PureDem) < sizeof(Grains) + 256);  // no fluid, no coupling storage
+  STATIC_REQUIRE(sizeof(PureDem) < sizeof(HertzGrains) + 256);  // no fluid, no coupling storage
   STATIC_REQUIRE(sizeof(PureLes) < sizeof(StillFluid) + 256);
   // The coupling stores only the derived fluid fields its forces read.
-  using G = Grid;
+  using G = UniformGrid;
   STATIC_REQUIRE(cp::FluidSampler<cp::Forces<cp::force::Drag<cp::drag::Stokes>>, G>::stored_fields == 0);
   STATIC_REQUIRE(cp::FluidSampler<cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::PressureGradient>, G>::stored_fields == 1);
   STATIC_REQUIRE(cp::FluidSampler<cp::Forces<cp::force::AddedMass>, G>::stored_fields == 2);
@@ -230,7 +230,7 @@ TEST_CASE("what a scene leaves out does not exist", "[coupling][stepper][static]
 }
 
 TEST_CASE("coupled stepper rejects a sub-cycling ratio below one", "[coupling][stepper]") {
-  using Scene = CoupledStepper<StillFluid, Grains, cp::OneWay<cp::voidfraction::Centre, SettlingForces>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::OneWay<cp::voidfraction::Centre, SettlingForces>>;
   CHECK_THROWS_WITH(Scene([] { return still_fluid(); }, box_grains(0.02, 0.04, 0.02), {}, StepperConfig{.dem_dt = 1e-3, .fluid_dt = 1e-4}),
                     Catch::Contains("sub-cycling ratio") && Catch::Contains(">= 1"));
   CHECK_THROWS_AS(Scene([] { return still_fluid(); }, box_grains(0.02, 0.04, 0.02), {}, StepperConfig{.dem_dt = -1.0}), Error);
@@ -238,13 +238,13 @@ TEST_CASE("coupled stepper rejects a sub-cycling ratio below one", "[coupling][s
 
 TEST_CASE("coupled stepper refuses grains larger than the domain and a void-fraction minimum outside (0, 1)",
           "[coupling][stepper]") {
-  using Scene = CoupledStepper<StillFluid, Grains, cp::OneWay<cp::voidfraction::Centre, SettlingForces>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::OneWay<cp::voidfraction::Centre, SettlingForces>>;
   Scene sim([] { return still_fluid(0.02, 0.04, 0.02); }, box_grains(0.02, 0.04, 0.02), {},
             StepperConfig{.dem_dt = 1e-4, .fluid_dt = 1e-3});
   sim.grains().add_grain(Vec3(0.01, 0.02, 0.01), 0.015, 2500.0);  // d = 3 cm > lx = 2 cm
   CHECK_THROWS_WITH(sim.step(), Catch::Contains("largest grain diameter") && Catch::Contains("0.03"));
   using AM = cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::AddedMass>;
-  using SceneK = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, AM>>;
+  using SceneK = CoupledStepper<StillFluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, AM>>;
   cp::TwoWay<cp::voidfraction::Kernel, AM> badk;
   badk.void_fraction.smoothing = 20.0;
   CHECK_THROWS_WITH(SceneK([] { return still_fluid(); }, box_grains(0.02, 0.04, 0.02), badk, StepperConfig{}),
@@ -274,7 +274,7 @@ TEST_CASE("the named presets compose and leave out what they do not name", "[cou
 
 TEST_CASE("the coupler's carried state round-trips through a checkpoint", "[coupling][checkpoint]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::AddedMass>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::OneWay<cp::voidfraction::Centre, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::OneWay<cp::voidfraction::Centre, F>>;
   auto make = [] {
     StillFluid f = still_fluid();
     f.set_laminar(0.01);
@@ -308,7 +308,7 @@ TEST_CASE("the coupler's carried state round-trips through a checkpoint", "[coup
 TEST_CASE("a whole scene restarts bit-identically from its checkpoint; another scene type is refused by name",
           "[coupling][stepper][checkpoint]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient, cp::force::AddedMass>;
-  using Scene = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
   const StepperConfig cfg{.dem_dt = 1e-4, .fluid_dt = 0.0, .cfl = 0.5, .max_fluid_dt = 1e-3};
   auto make = [] {
     StillFluid f = still_fluid();
@@ -340,7 +340,7 @@ TEST_CASE("a whole scene restarts bit-identically from its checkpoint; another s
   CHECK(std::memcmp(pa.data<dem::field::Position>(), pb.data<dem::field::Position>(), 3 * pa.size() * sizeof(double)) == 0);
   CHECK(std::memcmp(pa.data<dem::field::Velocity>(), pb.data<dem::field::Velocity>(), 3 * pa.size() * sizeof(double)) == 0);
   // The same parts with one policy changed (no added mass) are another scene: refused, naming both types.
-  using Other = CoupledStepper<StillFluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient>>>;
+  using Other = CoupledStepper<StillFluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>, cp::force::PressureGradient>>>;
   Other c(make, box_grains(0.02, 0.04, 0.02), {}, cfg);
   CHECK_THROWS_AS(io::load_checkpoint(path, c), lesdem::Error);
   CHECK_THROWS_WITH(io::load_checkpoint(path, c), Catch::Contains("scene type") && Catch::Contains("AddedMass") &&
@@ -386,12 +386,12 @@ namespace {
 // once steady, Pa/m, and the bed's mean void fraction.
 template <class Equations>
 std::pair<double, double> fixed_bed_pressure_gradient(double u) {
-  using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantFlowRate,
+  using Fluid = fluid::ChannelFlow<UniformGrid, fluid::sgs::None, fluid::forcing::ConstantFlowRate,
                                    fluid::time::LowStorageRK3<fluid::time::ExplicitDiffusion>, fluid::poisson::DefaultFft, Equations>;
   using F = cp::Forces<cp::force::Drag<cp::drag::Gidaspow>>;
-  using Scene = CoupledStepper<Fluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  using Scene = CoupledStepper<Fluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
   const double a = 0.55e-3, l = 8 * a;
-  Scene sim([&] { return Fluid(Grid(l, l, l, 8, 16, 8), fluid::FluidProperties{1000.0, 1e-6}, {}, {.bulk_velocity = u}); },
+  Scene sim([&] { return Fluid(UniformGrid(l, l, l, 8, 16, 8), fluid::FluidProperties{1000.0, 1e-6}, {}, {.bulk_velocity = u}); },
             box_grains(l, l, l, Vec3::Zero()), {}, StepperConfig{.dem_dt = 2e-4, .fluid_dt = 2e-4});
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
@@ -426,13 +426,13 @@ TEST_CASE("volume-averaged stepper: water flows back through a rising cloud as m
   // layer's grain volume and, back, as much water. The stepper hands the coupler's eps and
   // the interval between two of them to the fluid (d eps/dt is one interval late, so the
   // water's count starts one step after the grains').
-  using Fluid = fluid::ChannelFlow<Grid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient,
+  using Fluid = fluid::ChannelFlow<UniformGrid, fluid::sgs::None, fluid::forcing::ConstantPressureGradient,
                                    fluid::time::LowStorageRK3<fluid::time::ExplicitDiffusion>, fluid::poisson::DefaultFft,
                                    fluid::equations::VolumeAveraged>;
   using F = cp::Forces<cp::force::Drag<cp::drag::SchillerNaumann>>;
-  using Scene = CoupledStepper<Fluid, Grains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
+  using Scene = CoupledStepper<Fluid, HertzGrains, cp::TwoWay<cp::voidfraction::Kernel, F>>;
   const double vp = 0.05, dt = 1e-3;  // m/s upwards (too heavy to be slowed), 20 steps per 1 mm layer
-  Scene sim([] { return Fluid(Grid(0.02, 0.04, 0.02, 10, 40, 10), fluid::FluidProperties{1000.0, 1e-6}, {},
+  Scene sim([] { return Fluid(UniformGrid(0.02, 0.04, 0.02, 10, 40, 10), fluid::FluidProperties{1000.0, 1e-6}, {},
                               fluid::forcing::ConstantPressureGradient{0.0}); },
             box_grains(0.02, 0.04, 0.02, Vec3::Zero()), {}, StepperConfig{.dem_dt = dt, .fluid_dt = dt});
   const double r = 2.5e-4;
@@ -472,14 +472,14 @@ TEST_CASE("the coupler follows the DEM's re-sorting and removal: each grain keep
   cfg.allow_unsafe_dt = true;             // no contacts: grains spaced apart
   cfg.resort_interval = 1;                // a Morton re-sort after every step
   cfg.outflow = dem::Outflow{true, 0, 0.015};
-  Grains gr(dem::contact::HertzMindlin{}, cfg);
+  HertzGrains gr(dem::contact::HertzMindlin{}, cfg);
   // Radii differ grain by grain, so each grain's effective mass (m + added mass) is its own;
   // the column at x ~ 0.01497 crosses the outflow face (0.015) in the first step.
   for (int a = 0; a < 8; ++a)
     for (int b = 0; b < 8; ++b)
       gr.add_grain(Vec3(0.01497 - 1.5e-3 * a + 1e-6 * b, 0.004 + 4e-3 * b, 0.0195 - 2.3e-3 * a), 1e-4 * (1.0 + 0.01 * (8 * a + b)),
                    2500.0, Vec3(0.5, 0.0, 0.0));
-  cp::Coupler<Policy, StillFluid, Grains> coupler(Policy{}, fluid, gr);
+  cp::Coupler<Policy, StillFluid, HertzGrains> coupler(Policy{}, fluid, gr);
   coupler.begin(fluid, gr, 1e-3, 1e-4);
   auto ext = coupler.external();
   std::map<std::uint64_t, double> m_eff;
@@ -503,13 +503,13 @@ TEST_CASE("the sampled vorticity of a shear flow is exact, and a resting grain i
   // for the centred and the one-sided differences alike; the lift slip x omega points up (+y).
   const double gamma = 2.0;  // 1/s: gentle enough that Re_p stays on Mei's low branch (<= 40) across the channel
   StillFluid fl = still_fluid();
-  const Grid& g = fl.grid();
+  const UniformGrid& g = fl.grid();
   for (int k = 0; k < g.nz(); ++k)
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i) fl.u()(i, j, k) = gamma * g.yc(j);
   using LiftOnly = cp::Forces<cp::force::SaffmanMeiLift>;
-  STATIC_REQUIRE(cp::FluidSampler<LiftOnly, Grid>::stored_fields == 1);  // vorticity only
-  cp::FluidSampler<LiftOnly, Grid> sampler(g, Vec3(0, -9.81, 0));
+  STATIC_REQUIRE(cp::FluidSampler<LiftOnly, UniformGrid>::stored_fields == 1);  // vorticity only
+  cp::FluidSampler<LiftOnly, UniformGrid> sampler(g, Vec3(0, -9.81, 0));
   sampler.update(fl, 0.0);
   const LiftOnly forces;
   for (const double y : {0.5 * (g.yc(0) + g.yc(1)), 0.01, 0.5 * g.ly(), g.yc(g.ny() - 1) - 1e-4}) {
@@ -543,7 +543,7 @@ TEST_CASE("held drag: grains relax to the interval's fluid velocity, the parcel 
   // limit of the held form with long intervals: CFDEM treats the fluid side implicitly).
   using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>>;
   using Policy = cp::TwoWay<cp::voidfraction::Centre, F>;
-  using Scene = CoupledStepper<StillFluid, Grains, Policy>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, Policy>;
   auto run_one = [](cp::DragResponse response, double& fluid_max) {
     Policy pol;
     pol.drag_response = response;
@@ -579,7 +579,7 @@ TEST_CASE("added mass without its grain-acceleration part (CFDEM's virtual mass)
           "[coupling][stepper][added_mass]") {
   using F = cp::Forces<cp::force::Drag<cp::drag::Stokes>, cp::force::PressureGradient, cp::force::AddedMass>;
   using Policy = cp::OneWay<cp::voidfraction::Centre, F>;
-  using Scene = CoupledStepper<StillFluid, Grains, Policy>;
+  using Scene = CoupledStepper<StillFluid, HertzGrains, Policy>;
   const double d = 1e-4, rho_p = 2500.0, rho_f = 1000.0, mu = 1e-3;
   const double V = M_PI * d * d * d / 6, m = rho_p * V;
   const double tau = m / (3 * M_PI * mu * d);  // no added inertia
@@ -605,11 +605,11 @@ TEST_CASE("drag velocity from the cells: a grain sees its void-fraction cells' c
   for (int k = -1; k <= g.nz(); ++k)
     for (int j = 0; j < g.ny(); ++j)
       for (int i = -1; i <= g.nx(); ++i) fluid.u()(i, j, k) = g.yc(j);
-  Grains gr = box_grains(0.02, 0.04, 0.02, Vec3::Zero());
+  HertzGrains gr = box_grains(0.02, 0.04, 0.02, Vec3::Zero());
   const double y = 0.0124;  // in cell j = 4 (0.010-0.0125 m), near its top: its centre is at 0.01125
   gr.add_grain(Vec3(0.0101, y, 0.0101), 2.5e-4, 2500.0);
   auto target = [&](auto policy) {
-    cp::Coupler<decltype(policy), StillFluid, Grains> c(policy, fluid, gr);
+    cp::Coupler<decltype(policy), StillFluid, HertzGrains> c(policy, fluid, gr);
     c.begin(fluid, gr, 1e-3, 1e-4);
     return c.external().drag_velocity(0).x();
   };

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The spreading of grain quantities to cells through the weights' cell-sorted transpose:
-// the per-grain scatter's sums bit for bit, the same bits for any thread count, the bed
+// The spreading of grain quantities to cells, each thread adding every grain's terms to its
+// own z planes: the per-grain scatter's sums bit for bit, the same bits for any thread count, the bed
 // band bounding every entry, and the band bookkeeping that leaves no stale value behind when
 // the grains move down or away.
 #include <catch2/catch.hpp>
@@ -36,7 +36,7 @@ std::vector<Vec3> bed(const Grid& g, int n, double top, unsigned seed) {
 }
 
 // The reference: every grain's share added to its cells in grain order, as
-// `out[c] += w * v` (the arithmetic the transpose reproduces).
+// `out[c] += w * v` (the arithmetic the plane-owned scatter reproduces).
 template <int C, class ValueOf>
 std::vector<double> per_grain_scatter(const GrainWeights& w, std::int64_t ncells, ValueOf value) {
   std::vector<double> out(static_cast<std::size_t>(ncells) * C, 0.0);
@@ -53,7 +53,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 int row_of(const Grid& g, std::int64_t c) { return static_cast<int>((c / g.nx()) % g.ny()); }
 }  // namespace
 
-TEST_CASE("the transpose spreads as the per-grain scatter does, bit for bit, at any thread count", "[coupling][weights]") {
+TEST_CASE("the plane-owned scatter spreads as the per-grain scatter does, bit for bit, at any thread count", "[coupling][weights]") {
   const Grid g = bed_grid();
   const CellIndex id(g);
   const auto x = bed(g, 600, 0.004, 11);

@@ -23,7 +23,7 @@ using Grid = grid::ChannelGrid<grid::GeometricStretching>;
 namespace {
 Grid small_grid() { return Grid(0.02, 0.01, 0.01, 10, 24, 8, grid::GeometricStretching{.expansion_ratio = 6.0}); }
 
-struct Grains {
+struct PointGrains {
   std::vector<Vec3> x;
   std::vector<double> r;
   double volume() const {
@@ -33,16 +33,16 @@ struct Grains {
   }
 };
 
-Grains random_grains(const Grid& g, int n, double radius, unsigned seed) {
+PointGrains random_grains(const Grid& g, int n, double radius, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(-0.2 * g.lx(), 1.2 * g.lx()), uy(radius, g.ly() - radius),
       uz(-0.3 * g.lz(), 1.3 * g.lz());
-  Grains gr;
+  PointGrains gr;
   for (int i = 0; i < n; ++i) {
     gr.x.emplace_back(ux(rng), uy(rng), uz(rng));  // some outside [0, L): periodic images
     gr.r.push_back(radius);
   }
-  // Grains touching both walls and straddling the periodic corners.
+  // PointGrains touching both walls and straddling the periodic corners.
   gr.x.emplace_back(0.0, radius, 0.0), gr.r.push_back(radius);
   gr.x.emplace_back(g.lx() - 1e-9, g.ly() - radius, g.lz() - 1e-9), gr.r.push_back(radius);
   return gr;
@@ -53,7 +53,7 @@ using Methods = std::tuple<voidfraction::Centre, voidfraction::Divided, voidfrac
 
 TEMPLATE_LIST_TEST_CASE("void fraction conserves grain volume to round-off", "[coupling][voidfraction]", Methods) {
   const Grid g = small_grid();
-  const Grains gr = random_grains(g, 200, 2.5e-4, 7);
+  const PointGrains gr = random_grains(g, 200, 2.5e-4, 7);
   GrainWeights w;
   w.build(TestType{}, g, gr.x.size(), [&](std::size_t i) { return gr.x[i]; }, [&](std::size_t i) { return gr.r[i]; });
   for (std::size_t i = 0; i < gr.x.size(); ++i) {
@@ -77,7 +77,7 @@ TEST_CASE("on the paper's wall-refined grid only the Kernel keeps a packed bed p
   const Grid g(0.01, 0.05, 0.01, 5, 150, 10, grid::GeometricStretching{.expansion_ratio = 19.0});
   REQUIRE(g.dy(0) < 6e-5);
   // A square-packed monolayer of 0.5 mm grains resting on the wall (solid fraction ~0.52).
-  Grains gr;
+  PointGrains gr;
   const double d = 5e-4;
   for (double x = 0.5 * d; x < g.lx(); x += d)
     for (double z = 0.5 * d; z < g.lz(); z += d) gr.x.emplace_back(x, 0.5 * d, z), gr.r.push_back(0.5 * d);
@@ -128,7 +128,7 @@ TEST_CASE("interpolation is exact on linear fields and periodic in x and z", "[c
 }
 
 TEST_CASE("the grains' fluid parcels add up to the water their cells hold, clamped or not", "[coupling][voidfraction]") {
-  // Grains packed into a few thin wall cells (Centre: each grain wholly in its centre's cell)
+  // PointGrains packed into a few thin wall cells (Centre: each grain wholly in its centre's cell)
   // overfill them: eps is clamped at 0.1 there. Each grain's parcel, V_p sum_c w
   // fluid_per_solid, must share out the water the cell has (eps V), not the clamp's 1/9 of
   // every grain's volume, which in an overfilled cell is more water than there is.

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "lesdem/dem.hpp"
+#include "common/glass_bead.hpp"
 
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
@@ -18,7 +19,8 @@ using dem::field::Position;
 using dem::field::Velocity;
 
 namespace {
-constexpr double kRadius = 0.25e-3, kDensity = 2500.0;
+using lesdem::test::kDensity;
+using lesdem::test::kRadius;
 double grain_mass(double r = kRadius) { return kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
 /// Integral int_0^1 dx / sqrt(1 - x^(5/2)) by the substitution x = 1 - s^2 (smooth integrand).

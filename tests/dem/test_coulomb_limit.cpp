@@ -10,13 +10,15 @@
 #include <cmath>
 
 #include "lesdem/dem.hpp"
+#include "common/glass_bead.hpp"
 
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
 using dem::contact::CoulombLimit;
 
 namespace {
-constexpr double kRadius = 0.25e-3, kDensity = 2500.0;
+using lesdem::test::kDensity;
+using lesdem::test::kRadius;
 
 struct Landing {
   double vx = 0, vy = 0, wz = 0;  // after the rebound

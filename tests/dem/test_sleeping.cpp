@@ -15,6 +15,7 @@
 #include "lesdem/core/parallel.hpp"
 #include "lesdem/dem.hpp"
 #include "lesdem/io/checkpoint.hpp"
+#include "common/glass_bead.hpp"
 
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
@@ -23,8 +24,9 @@ using dem::field::Position;
 using dem::field::Velocity;
 
 namespace {
-using Hertz = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
-constexpr double kDt = 5e-6, kDensity = 2500.0;
+using RollingHertz = dem::System<dem::contact::HertzMindlin, dem::rolling::ConstantTorque>;
+using lesdem::test::kDensity;
+constexpr double kDt = 5e-6;
 
 dem::Sleeping sleeping_on() {
   dem::Sleeping s;
@@ -32,7 +34,7 @@ dem::Sleeping sleeping_on() {
   return s;
 }
 
-Hertz poured_bed(const dem::Sleeping& sleep, int steps, int threads = 1) {
+RollingHertz poured_bed(const dem::Sleeping& sleep, int steps, int threads = 1) {
   dem::SystemConfig cfg;
   cfg.domain.hi = Vec3(4e-3, 0.012, 4e-3);
   cfg.domain.periodic = {true, false, true};
@@ -42,7 +44,7 @@ Hertz poured_bed(const dem::Sleeping& sleep, int steps, int threads = 1) {
   cfg.sleep = sleep;
   dem::contact::HertzMindlin law;
   law.restitution = 0.1;  // the barchan's glass beads
-  Hertz s(law, cfg, dem::rolling::ConstantTorque{0.05, 0.05});
+  RollingHertz s(law, cfg, dem::rolling::ConstantTorque{0.05, 0.05});
   for (const auto& g : dem::insertion::random_fill(dem::insertion::Box{Vec3(0, 0, 0), Vec3(4e-3, 6e-3, 4e-3)}, 250,
                                                    dem::insertion::Diameters{0.45e-3, 0.55e-3}, 11))
     s.add_grain(g.centre, g.radius, kDensity);
@@ -50,14 +52,14 @@ Hertz poured_bed(const dem::Sleeping& sleep, int steps, int threads = 1) {
   return s;
 }
 
-std::map<std::uint64_t, Vec3> positions_by_id(const Hertz& s, bool sleepers_only) {
+std::map<std::uint64_t, Vec3> positions_by_id(const RollingHertz& s, bool sleepers_only) {
   std::map<std::uint64_t, Vec3> out;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (!sleepers_only || s.asleep()[i]) out[s.particles().get<GlobalId>(i)] = s.particles().get<Position>(i);
   return out;
 }
 
-double mean_height(const Hertz& s) {
+double mean_height(const RollingHertz& s) {
   double y = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) y += s.particles().get<Position>(i).y();
   return y / static_cast<double>(s.size());
@@ -66,7 +68,7 @@ double mean_height(const Hertz& s) {
 // A horizontal force on every grain above a height, switched on by the test: a fluid load.
 struct ShearLoad {
   static constexpr bool has_force = true, has_drag = false, has_added_mass = false;
-  const Hertz* s = nullptr;
+  const RollingHertz* s = nullptr;
   double above = 0.0, fx = 0.0;
   Vec3 force(std::size_t i) const {
     return s->particles().get<Position>(i).y() > above ? Vec3(fx, 0.0, 0.0) : Vec3::Zero();
@@ -77,7 +79,7 @@ static_assert(dem::ExternalForcing<ShearLoad>);
 // A horizontal force on one grain (by global id).
 struct PushOne {
   static constexpr bool has_force = true, has_drag = false, has_added_mass = false;
-  const Hertz* s = nullptr;
+  const RollingHertz* s = nullptr;
   std::uint64_t id = 0;
   double fx = 0.0;
   Vec3 force(std::size_t i) const { return s->particles().get<GlobalId>(i) == id ? Vec3(fx, 0.0, 0.0) : Vec3::Zero(); }
@@ -93,8 +95,8 @@ TEST_CASE("Sleeping on with no grain ever quiet is the plain step bit for bit", 
   const int nt = lesdem::max_threads();
   for (int threads : {1, 2}) {
     lesdem::set_threads(threads);
-    const Hertz off = poured_bed(dem::Sleeping{}, 3000, threads);
-    const Hertz on = poured_bed(never, 3000, threads);
+    const RollingHertz off = poured_bed(dem::Sleeping{}, 3000, threads);
+    const RollingHertz on = poured_bed(never, 3000, threads);
     INFO(threads << " threads");
     CHECK(on.sleeping_count() == 0);
     CHECK(std::equal(off.particles().column<Position>().begin(), off.particles().column<Position>().end(),
@@ -106,8 +108,8 @@ TEST_CASE("Sleeping on with no grain ever quiet is the plain step bit for bit", 
 }
 
 TEST_CASE("A poured bed falls asleep where it comes to rest, and sleepers stay put across re-sorts", "[dem][sleep]") {
-  Hertz awake = poured_bed(dem::Sleeping{}, 60000);
-  Hertz s = poured_bed(sleeping_on(), 60000);
+  RollingHertz awake = poured_bed(dem::Sleeping{}, 60000);
+  RollingHertz s = poured_bed(sleeping_on(), 60000);
   const double frac = static_cast<double>(s.sleeping_count()) / static_cast<double>(s.size());
   INFO("asleep " << s.sleeping_count() << " of " << s.size() << "; mean height " << mean_height(s) << " m, awake run "
                  << mean_height(awake) << " m");
@@ -140,7 +142,7 @@ TEST_CASE("A poured bed falls asleep where it comes to rest, and sleepers stay p
 }
 
 TEST_CASE("An impact wakes the sleepers it reaches and the grain comes to rest on the bed", "[dem][sleep]") {
-  Hertz s = poured_bed(sleeping_on(), 60000);
+  RollingHertz s = poured_bed(sleeping_on(), 60000);
   double top = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) top = std::max(top, s.particles().get<Position>(i).y() + s.particles().get<dem::field::Radius>(i));
   const std::size_t asleep0 = s.sleeping_count();
@@ -167,7 +169,7 @@ TEST_CASE("An impact wakes the sleepers it reaches and the grain comes to rest o
 }
 
 TEST_CASE("A change of fluid load wakes sleepers and sets them moving", "[dem][sleep]") {
-  Hertz s = poured_bed(sleeping_on(), 60000);
+  RollingHertz s = poured_bed(sleeping_on(), 60000);
   const std::size_t asleep0 = s.sleeping_count();
   REQUIRE(asleep0 > s.size() / 2);
   ShearLoad load{&s, mean_height(s), 0.0};
@@ -186,7 +188,7 @@ TEST_CASE("A change of fluid load wakes sleepers and sets them moving", "[dem][s
 }
 
 TEST_CASE("A grain pressing on sleepers wakes them, however slowly it moves", "[dem][sleep]") {
-  Hertz s = poured_bed(sleeping_on(), 60000);
+  RollingHertz s = poured_bed(sleeping_on(), 60000);
   REQUIRE(s.sleeping_count() > s.size() / 2);
   dem::Sleeping by_force_only = sleeping_on();
   by_force_only.wake_speed = 1.0;  // no neighbour is that fast: only net forces wake
@@ -219,7 +221,7 @@ TEST_CASE("A grain pressing on sleepers wakes them, however slowly it moves", "[
 }
 
 TEST_CASE("A restart with sleeping grains continues bit for bit", "[dem][sleep][checkpoint]") {
-  Hertz a = poured_bed(sleeping_on(), 30000);
+  RollingHertz a = poured_bed(sleeping_on(), 30000);
   REQUIRE(a.sleeping_count() > 0);
   const auto path = std::filesystem::temp_directory_path() / "lesdem_sleep.ckpt";
   {
@@ -228,7 +230,7 @@ TEST_CASE("A restart with sleeping grains continues bit for bit", "[dem][sleep][
     w.write(path);
   }
   for (int k = 0; k < 3000; ++k) a.step(kDt);
-  Hertz b = poured_bed(sleeping_on(), 0);
+  RollingHertz b = poured_bed(sleeping_on(), 0);
   b.load(lesdem::io::CheckpointReader(path));
   for (int k = 0; k < 3000; ++k) b.step(kDt);
   std::filesystem::remove(path);
@@ -240,7 +242,7 @@ TEST_CASE("A restart with sleeping grains continues bit for bit", "[dem][sleep][
 }
 
 TEST_CASE("Sleeping thresholds out of range are named", "[dem][sleep][errors]") {
-  Hertz s = poured_bed(dem::Sleeping{}, 0);
+  RollingHertz s = poured_bed(dem::Sleeping{}, 0);
   dem::Sleeping bad = sleeping_on();
   bad.wake_speed = 0.5 * bad.sleep_speed;
   CHECK_THROWS_WITH(s.set_sleeping(bad), Catch::Contains("dem.sleep.wake_speed"));

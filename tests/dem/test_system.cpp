@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lesdem/dem.hpp"
+#include "common/glass_bead.hpp"
 
 namespace dem = lesdem::dem;
 using lesdem::Vec3;
@@ -20,7 +21,8 @@ using dem::field::Position;
 using dem::field::Velocity;
 
 namespace {
-constexpr double kRadius = 0.25e-3, kDensity = 2500.0;
+using lesdem::test::kDensity;
+using lesdem::test::kRadius;
 using Hertz = dem::System<dem::contact::HertzMindlin>;
 }  // namespace
 

@@ -47,23 +47,29 @@ struct Kernel {
     double wx[max_cells], wz[max_cells];
     const int nxs = std::min(i1 - i0 + 1, max_cells), nzs = std::min(k1 - k0 + 1, max_cells);
     int ix[max_cells], kz[max_cells];  // wrapped (periodic) indices, computed once
-    for (int a = 0; a < nxs; ++a) {
-      const double lo = std::max((i0 + a) * dx, x.x() - reach), hi = std::min((i0 + a + 1) * dx, x.x() + reach);
-      wx[a] = cdf(hi - x.x()) - cdf(lo - x.x());
-      ix[a] = ((i0 + a) % g.nx() + g.nx()) % g.nx();
-    }
-    for (int c = 0; c < nzs; ++c) {
-      const double lo = std::max((k0 + c) * dz, x.z() - reach), hi = std::min((k0 + c + 1) * dz, x.z() + reach);
-      wz[c] = cdf(hi - x.z()) - cdf(lo - x.z());
-      kz[c] = ((k0 + c) % g.nz() + g.nz()) % g.nz();
-    }
+    // A cell's integral is the difference of the CDF at its two faces, clipped to the
+    // reach: each face's erf is taken once and shared by the cells on both sides.
+    auto uniform = [&](double* w, int* index, int count, int first, double h, double centre, int n) {
+      double below = cdf(std::max(first * h, centre - reach) - centre);
+      for (int a = 0; a < count; ++a) {
+        const double above = cdf(std::min((first + a + 1) * h, centre + reach) - centre);
+        w[a] = above - below;
+        below = above;
+        index[a] = ((first + a) % n + n) % n;
+      }
+    };
+    uniform(wx, ix, nxs, i0, dx, x.x(), g.nx());
+    uniform(wz, kz, nzs, k0, dz, x.z(), g.nz());
     // y: the grain and its mirror images across both walls (only those within reach),
     // integrated over [yf(j), yf(j+1)] as differences of the CDF at the faces: one erf per
     // face and image instead of two per cell.
     const double yb = -x.y(), yt = 2.0 * ly - x.y();
     const bool bottom = x.y() < reach, top = ly - x.y() < reach;
+    // Beyond the reach the CDF is its end value (the images' faces are often there).
+    const double c_below = cdf(-reach), c_above = cdf(reach);
     auto face_cdf = [&](double yface, double y0) {
-      return cdf(std::clamp(yface - y0, -reach, reach));
+      const double t = yface - y0;
+      return t <= -reach ? c_below : t >= reach ? c_above : cdf(t);
     };
     double total = 0.0;
     const std::size_t first = sink.weights->size();
