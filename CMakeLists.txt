@@ -85,8 +85,8 @@ endif()
 # Header-alone check: `all_verify_interface_header_sets` compiles every header of the file set
 # in its own translation unit (a missing #include fails there). Off by default; .ci/run uses it.
 option(LESDEM_FUZZ "Build the libFuzzer harnesses of the readers (bench/fuzz; clang)" OFF)
-# A full build of the tests (CI's sanitizer and MPI builds) takes ~2.3 x less compiler time
-# when an area's files share one translation unit: they instantiate the same scene types.
+# A full build of the tests (CI's sanitizer build) takes ~2.3 x less compiler time when an
+# area's files share one translation unit: they instantiate the same scene types.
 option(LESDEM_UNITY_TESTS "Compile each test executable's files as one translation unit" OFF)
 option(LESDEM_VERIFY_HEADERS "Add all_verify_interface_header_sets (each header compiled alone)" OFF)
 if(LESDEM_VERIFY_HEADERS)

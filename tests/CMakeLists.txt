@@ -17,6 +17,7 @@ function(lesdem_add_test_area name label)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
+  set_property(GLOBAL APPEND PROPERTY LESDEM_TEST_AREAS ${name})  # lesdem_unit_tests below
 endfunction()
 
 lesdem_add_test_area(lesdem_tests_core core
@@ -30,13 +31,12 @@ foreach(area IN ITEMS io grid fluid dem coupling stepper analysis stability fail
   add_subdirectory(${area})
 endforeach()
 
-# The unit-test areas, as one target that CI builds under the sanitizers: make builds the
-# goals of one `--target a b c` list one after another, each of them (one unity translation
-# unit) on one core; the dependencies of a single target are built in parallel.
+# Every test area, as one target (CI builds it under the sanitizers): make builds the goals of
+# one `--target a b c` list one after another, each of them (one unity translation unit) on
+# one core; the dependencies of a single target are built in parallel.
+get_property(_lesdem_areas GLOBAL PROPERTY LESDEM_TEST_AREAS)
 add_custom_target(lesdem_unit_tests)
-add_dependencies(lesdem_unit_tests lesdem_tests_core lesdem_tests_io lesdem_tests_grid lesdem_tests_fluid lesdem_tests_dem
-  lesdem_tests_dem_checksum lesdem_tests_coupling lesdem_tests_stepper lesdem_tests_analysis lesdem_tests_stability
-  lesdem_tests_barchan)
+add_dependencies(lesdem_unit_tests ${_lesdem_areas})
 
 add_subdirectory(consumer)
 if(LESDEM_WITH_MPI)

@@ -62,7 +62,7 @@ class GrainWeights {
     offsets_.resize(n + 1);
     cells_.resize(static_cast<std::size_t>(total));
     weights_.resize(static_cast<std::size_t>(total));
-    reach_.resize(n);
+    spans_.resize(n);
     parallel_blocks("lesdem::coupling::weights_join", 0, static_cast<std::ptrdiff_t>(n),
                     [&](int t, std::ptrdiff_t b, std::ptrdiff_t e) {
                       Part& part = parts_[static_cast<std::size_t>(t)];
@@ -74,13 +74,13 @@ class GrainWeights {
                         const auto lo = part.offsets[static_cast<std::size_t>(g - b)];
                         const auto hi = g + 1 < e ? part.offsets[static_cast<std::size_t>(g + 1 - b)] : static_cast<std::int64_t>(part.cells.size());
                         offsets_[static_cast<std::size_t>(g)] = part.base + lo;
-                        CellRange range{std::numeric_limits<std::int64_t>::max(), -1};
+                        CellSpan span{std::numeric_limits<std::int64_t>::max(), -1};
                         for (auto q = lo; q < hi; ++q) {
                           const std::int64_t c = part.cells[static_cast<std::size_t>(q)];
-                          range.first = std::min(range.first, c), range.last = std::max(range.last, c);
+                          span.first = std::min(span.first, c), span.last = std::max(span.last, c);
                           top = std::max(top, c - plane_of(c) * plane());
                         }
-                        reach_[static_cast<std::size_t>(g)] = range;
+                        spans_[static_cast<std::size_t>(g)] = span;
                       }
                       part.max_rem = top;
                     });
@@ -120,27 +120,22 @@ class GrainWeights {
       throw Error("GrainWeights::scatter cells", std::to_string(ncells),
                   std::to_string(static_cast<std::int64_t>(nx_) * ny_ * nz_) + " (the grid the weights were built on)");
     const std::size_t n = grains();
-    values_.resize(n * Components);
-    parallel_for("lesdem::coupling::scatter_values", 0, static_cast<std::ptrdiff_t>(n), [&](std::ptrdiff_t g) {
-      for (int c = 0; c < Components; ++c)
-        values_[static_cast<std::size_t>(g) * Components + c] = value(static_cast<std::size_t>(g), c);
-    });
     const int top = std::min(std::max(rows_, stale), ny_);
-    const std::int64_t plane = static_cast<std::int64_t>(nx_) * ny_;
     parallel_blocks("lesdem::coupling::scatter", 0, nz_, [&](int, std::ptrdiff_t k0, std::ptrdiff_t k1) {
       // The block's band (and the rows the previous call wrote) back to zero, then every
       // grain's terms in grain order into the block's cells.
       for (std::ptrdiff_t k = k0; k < k1; ++k) {
-        double* o = out.data() + k * plane * Components;
+        double* o = out.data() + k * plane() * Components;
         std::fill(o, o + static_cast<std::ptrdiff_t>(nx_) * top * Components, 0.0);
       }
       if (rows_ == 0) return;
-      const std::int64_t lo = k0 * plane, hi = k1 * plane;
+      const std::int64_t lo = k0 * plane(), hi = k1 * plane();
       double* o = out.data();
       for (std::size_t g = 0; g < n; ++g) {
-        const CellRange range = reach_[g];
-        if (range.last < lo || range.first >= hi) continue;
-        const double* v = values_.data() + g * Components;
+        const CellSpan span = spans_[g];
+        if (span.last < lo || span.first >= hi) continue;
+        double v[Components];  // the grain's values, taken by each thread whose planes it reaches
+        for (int d = 0; d < Components; ++d) v[d] = value(g, d);
         for (auto q = offsets_[g], e = offsets_[g + 1]; q < e; ++q) {
           const std::int64_t c = cells_[static_cast<std::size_t>(q)];
           if (c < lo || c >= hi) continue;
@@ -165,7 +160,7 @@ class GrainWeights {
 
   std::int64_t plane() const { return static_cast<std::int64_t>(nx_) * ny_; }
   // The z plane of cell c, by a floating-point reciprocal (an integer division per entry
-  // costs more than the whole sort), corrected to be exact.
+  // cost as much as the rest of the join), corrected to be exact.
   std::int64_t plane_of(std::int64_t c) const {
     const std::int64_t p = plane();
     auto k = static_cast<std::int64_t>(static_cast<double>(c) * (1.0 / static_cast<double>(p)));
@@ -184,13 +179,13 @@ class GrainWeights {
 
   // The lowest and highest cell a grain's entries reach (a thread skips the grains
   // outside its planes with one test; a grain across the periodic z seam spans them all).
-  struct CellRange {
+  struct CellSpan {
     std::int64_t first, last;
   };
 
   std::vector<std::int64_t> offsets_, cells_;
-  std::vector<double> weights_, values_;
-  std::vector<CellRange> reach_;
+  std::vector<double> weights_;
+  std::vector<CellSpan> spans_;
   std::vector<Part> parts_;
   int nx_ = 0, ny_ = 0, nz_ = 0, rows_ = 0;
 };
