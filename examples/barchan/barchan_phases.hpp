@@ -144,11 +144,11 @@ struct VtkFrames {
     ++count;
   }
   /// Frame `count` (then counted on) of the flow and the void fraction at coupled time t. Over
-  /// MPI ranks every rank calls it (each gives its planes); rank 0 writes the frame and the list.
+  /// MPI ranks every rank calls it and writes its planes as a piece; rank 0 writes the
+  /// frame's .pvtr and the list.
   template <class Scene>
   void flow(Scene& sim, double t, long long& count) {
-    const std::string f = "fluid_" + std::to_string(count++) + ".vtr";
-    write_fluid_vtr(out / f, sim.fluid(), &sim.coupling().void_fraction().eps);
+    const std::string f = write_fluid_frame(out, "fluid_" + std::to_string(count++), sim.fluid(), &sim.coupling().void_fraction().eps);
     if (sim.fluid().comm().rank() == 0) fluid.add(t, f), fluid.write();
   }
 };

@@ -2,7 +2,7 @@
 // lesdem-channel: single-phase LES of turbulent plane channel flow (the fluid half of the
 // paper's CFD-DEM runs), compared with DNS. Presets: smoke, mkm395, paper-case1,
 // paper-case2, bench64 (the OpenFOAM peer's case). Writes summary.json, CSV profiles and
-// time series, VTK (.vtr + .pvd) and PNG plots (via /usr/bin/python3 + matplotlib).
+// time series, VTK (.vtr, or over MPI ranks a .pvtr of per-rank pieces, + .pvd) and PNG plots (via /usr/bin/python3 + matplotlib).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -234,8 +234,8 @@ int run(const ld::io::CommandLine& cl, const Params& p, Sgs sgs, Comm comm = {})
                                 ld::ProgressOptions{quiet ? ld::ProgressMode::quiet : ld::ProgressMode::automatic});
   std::vector<double> step_seconds;
   auto write_vtk = [&]() {
-    const std::string name = "channel_" + std::to_string(snap++) + ".vtr";
-    ld::io::write_flow_vtr(out / name, flow);  // over ranks: every rank's planes, written by rank 0
+    // over ranks: a .pvtr of every rank's planes as its own piece
+    const std::string name = ld::io::write_flow_frame(out, "channel_" + std::to_string(snap++), flow);
     if (root) pvd.add(flow.time(), name);
   };
   const double wall0 = ld::wall_seconds();

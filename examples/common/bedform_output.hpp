@@ -41,16 +41,18 @@ void write_grains_vtp(const std::filesystem::path& path, const Grains& g, const 
                  io::VtkArray("id", std::span<const std::uint64_t>(id))});
 }
 
-/// The flow as a VTK RectilinearGrid frame with its void fraction `eps` (one value per cell;
-/// nullptr or another size: a single-phase frame, eps = 1). Over MPI ranks every rank calls
-/// it with its own planes' eps; rank 0 writes.
+/// The flow as a VTK RectilinearGrid frame `stem` in `dir` with its void fraction `eps` (one
+/// value per cell; nullptr or another size: a single-phase frame, eps = 1): one .vtr, or over
+/// MPI ranks a .pvtr of per-rank pieces, each rank writing its own planes' cells and eps.
+/// Returns the file name the .pvd lists. Every rank calls it.
 template <class Flow>
-void write_fluid_vtr(const std::filesystem::path& path, const Flow& flow, const std::vector<double>* eps) {
-  // The cells held here (over MPI ranks: this rank's planes; write_flow_vtr gathers them).
+std::string write_fluid_frame(const std::filesystem::path& dir, const std::string& stem, const Flow& flow,
+                              const std::vector<double>* eps) {
+  // The cells held here (over MPI ranks: this rank's planes).
   const std::size_t cells = static_cast<std::size_t>(flow.grid().nx()) * flow.grid().ny() * flow.slab().nz;
   const bool have_eps = eps && eps->size() == cells;
   const std::vector<double> ones(have_eps ? 0 : cells, 1.0);
-  io::write_flow_vtr(path, flow, {io::VtkArray("eps", std::span<const double>(have_eps ? *eps : ones))});
+  return io::write_flow_frame(dir, stem, flow, {io::VtkArray("eps", std::span<const double>(have_eps ? *eps : ones))});
 }
 
 /// Square-ish bins of about `bin` m over an lx x lz floor, periodic in z.

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -183,67 +184,12 @@ TEST_CASE("checkpoint names missing or mismatched records", "[analysis][io][chec
 }
 
 // ---------------------------------------------------------------------------------------
-// VTK: a minimal reader of our appended-raw files (header XML, DataArray offsets, blocks).
+// VTK: files parsed back by a minimal reader of our appended-raw files (tests/common/vtk_file.hpp).
 
 #include "lesdem/io/vtk.hpp"
+#include "common/vtk_file.hpp"
 
-namespace {
-
-struct VtkFile {
-  std::string xml;                       // everything before the appended data
-  std::vector<unsigned char> bytes;      // whole file
-  std::size_t base = 0;                  // first byte after '_'
-  struct Array {
-    std::string type, name;
-    int components;
-    std::size_t offset;
-  };
-  std::vector<Array> arrays;
-
-  explicit VtkFile(const fs::path& p) : bytes(read_bytes(p)) {
-    const std::string s(bytes.begin(), bytes.end());
-    const std::string marker = "<AppendedData encoding=\"raw\">";
-    const auto m = s.find(marker);
-    REQUIRE(m != std::string::npos);
-    base = s.find('_', m) + 1;
-    xml = s.substr(0, m);
-    // <DataArray type="T" Name="N" NumberOfComponents="C" format="appended" offset="O"/>
-    // (no std::regex: it is slow to compile and warns under the sanitizer preset)
-    auto attr = [](const std::string& tag, const std::string& key) {
-      const auto at = tag.find(" " + key + "=\"");
-      REQUIRE(at != std::string::npos);
-      const auto b = at + key.size() + 3;
-      return tag.substr(b, tag.find('"', b) - b);
-    };
-    for (auto at = xml.find("<DataArray "); at != std::string::npos; at = xml.find("<DataArray ", at + 1)) {
-      const std::string tag = xml.substr(at, xml.find("/>", at) - at);
-      REQUIRE(attr(tag, "format") == "appended");
-      arrays.push_back({attr(tag, "type"), attr(tag, "Name"), std::stoi(attr(tag, "NumberOfComponents")),
-                        std::stoull(attr(tag, "offset"))});
-    }
-    REQUIRE(s.substr(s.size() - 28).find("</AppendedData>") != std::string::npos);
-  }
-  const Array& array(const std::string& name) const {
-    for (const auto& a : arrays)
-      if (a.name == name) return a;
-    FAIL("no DataArray named " << name);
-    return arrays.front();
-  }
-  template <class T>
-  std::vector<T> read(const std::string& name) const {
-    const Array& a = array(name);
-    std::uint64_t n;
-    std::memcpy(&n, bytes.data() + base + a.offset, 8);
-    REQUIRE(n % sizeof(T) == 0);
-    REQUIRE(base + a.offset + 8 + n <= bytes.size());
-    std::vector<T> v(n / sizeof(T));
-    std::memcpy(v.data(), bytes.data() + base + a.offset + 8, n);
-    return v;
-  }
-  bool has(const std::string& text) const { return xml.find(text) != std::string::npos; }
-};
-
-}  // namespace
+using lesdem::test::VtkFile;
 
 TEST_CASE("vtr rectilinear grid: coordinates, cell scalars and vectors read back", "[analysis][io][vtk]") {
   const std::vector<double> x{0.0, 0.1, 0.3}, y{0.0, 0.01, 0.03, 0.06}, z{-1.0, 1.0};
@@ -406,6 +352,55 @@ TEST_CASE("a channel flow's .vtr holds its face velocities averaged to the cells
   CHECK_THROWS_WITH(lesdem::io::write_flow_vtr(h, dns, {lesdem::io::VtkArray("eps", std::span<const double>(eps).first(5))}),
                     Catch::Contains("'eps'"));
   CHECK_FALSE(fs::exists(h));
+
+  // The same frame as pieces: a serial flow is one piece, its arrays the .vtr's bit for bit,
+  // listed by a .pvtr that declares them.
+  const fs::path pv = scratch("flow_pieces.pvtr");
+  lesdem::io::write_flow_pieces(pv, les, {lesdem::io::VtkArray("eps", std::span<const double>(eps))});
+  const VtkFile piece(scratch("flow_pieces_0.vtr"));
+  for (const char* name : {"velocity", "p", "nu_t", "eps", "x", "y", "z"}) CHECK(piece.read<double>(name) == v.read<double>(name));
+  std::ifstream is(pv);
+  const std::string list{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
+  CHECK(list.find("type=\"PRectilinearGrid\"") != std::string::npos);
+  CHECK(list.find("WholeExtent=\"0 4 0 4 0 2\"") != std::string::npos);
+  CHECK(list.find("<Piece Extent=\"0 4 0 4 0 2\" Source=\"flow_pieces_0.vtr\"/>") != std::string::npos);
+  for (const char* decl : {"Name=\"velocity\" NumberOfComponents=\"3\"", "Name=\"p\" NumberOfComponents=\"1\"", "Name=\"nu_t\"", "Name=\"eps\"", "Name=\"z\""})
+    CHECK(list.find(decl) != std::string::npos);
+  // A wrongly sized array: refused before any piece, and no list.
+  const fs::path bad = scratch("bad_pieces.pvtr");
+  CHECK_THROWS_WITH(lesdem::io::write_flow_pieces(bad, les, {lesdem::io::VtkArray("eps", std::span<const double>(eps).first(5))}),
+                    Catch::Contains("'eps'"));
+  CHECK_FALSE(fs::exists(bad));
+  CHECK_FALSE(fs::exists(scratch("bad_pieces_0.vtr")));
+}
+
+TEST_CASE("pvtr: pieces of a grid listed with their extents; a piece's own file counts from its first point; bad pieces refused",
+          "[analysis][io][vtk]") {
+  namespace io = lesdem::io;
+  // Two pieces of a 3 x 2 x 5-point grid, split along z at point 2 (they share the z = 2 plane of points).
+  const std::vector<double> x{0.0, 1.0, 2.0}, y{0.0, 0.5}, z_lower{0.0, 0.1, 0.2}, z_upper{0.2, 0.3, 0.4};
+  const std::vector<double> lower(2 * 1 * 2, 1.0), upper(2 * 1 * 2, 2.0);
+  const fs::path dir = scratch("pvtr");
+  fs::create_directories(dir);
+  io::write_vtr(dir / "g_0.vtr", x, y, z_lower, {{"q", lower}}, {}, {0, 0, 0});
+  io::write_vtr(dir / "g_1.vtr", x, y, z_upper, {{"q", upper}}, {}, {0, 0, 2});
+  const VtkFile second(dir / "g_1.vtr");
+  CHECK(second.has("<Piece Extent=\"0 2 0 1 2 4\">"));  // counted from the whole grid's point 2
+  CHECK(second.read<double>("z") == z_upper);
+  const std::vector<io::VtkPiece> pieces{{{0, 0, 0}, {3, 2, 3}, "g_0.vtr"}, {{0, 0, 2}, {3, 2, 3}, "g_1.vtr"}};
+  io::write_pvtr(dir / "g.pvtr", {3, 2, 5}, {{"q", "Float64", 1}}, pieces);
+  std::ifstream is(dir / "g.pvtr");
+  const std::string list{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
+  CHECK(list.find("<PRectilinearGrid WholeExtent=\"0 2 0 1 0 4\" GhostLevel=\"0\">") != std::string::npos);
+  CHECK(list.find("<PDataArray type=\"Float64\" Name=\"q\" NumberOfComponents=\"1\"/>") != std::string::npos);
+  CHECK(list.find("<Piece Extent=\"0 2 0 1 0 2\" Source=\"g_0.vtr\"/>") != std::string::npos);
+  CHECK(list.find("<Piece Extent=\"0 2 0 1 2 4\" Source=\"g_1.vtr\"/>") != std::string::npos);
+  // A piece past the whole grid, none at all, or one without a file: refused, nothing written.
+  const fs::path bad = dir / "bad.pvtr";
+  CHECK_THROWS_WITH(io::write_pvtr(bad, {3, 2, 4}, {}, pieces), Catch::Contains("'g_1.vtr' points along axis 2") && Catch::Contains("4 points"));
+  CHECK_THROWS_WITH(io::write_pvtr(bad, {3, 2, 5}, {}, {}), Catch::Contains("at least one piece"));
+  CHECK_THROWS_WITH(io::write_pvtr(bad, {3, 2, 5}, {}, {{{0, 0, 0}, {3, 2, 5}, ""}}), Catch::Contains("piece source"));
+  CHECK_FALSE(fs::exists(bad));
 }
 
 #include "lesdem/fluid/forcing/constant_flow_rate.hpp"

@@ -3,7 +3,8 @@
 # bed, VTK of the grains and the flow):
 # - a short smoke run (a 2 ms pour, 6 ms coupled) at 1 rank (the serial path) and at 2 and 4
 #   ranks gives the same summary to 1e-9 relative (every number but wall times; measured: equal
-#   to the 10 digits written) and the same files, with per-rank spin-up and state files;
+#   to the 10 digits written) and the same files, with per-rank spin-up and state files and
+#   each flow frame as a .pvtr of per-rank pieces;
 # - the whole smoke preset at 2 ranks completes; its pile (after a 30 ms pour, 6,000 DEM steps of
 #   falling grains) matches the serial one to 1e-3 relative (measured 1.4e-5 in height: a
 #   granular pour amplifies the summation-order differences of the first steps, as it does a
@@ -46,10 +47,17 @@ for n in (2, 4):
         else:
             assert a == b, (n, key, a, b)
         compared += 1
-# The same outputs, the one-rank files (spinup.bin, state.bin, fluid.bin) as per-rank ones.
+# The same outputs, the one-rank files (spinup.bin, state.bin, fluid.bin) as per-rank ones and
+# each flow frame fluid_<f>.vtr as fluid_<f>.pvtr with one piece fluid_<f>_<r>.vtr per rank.
 files = {n: set(os.listdir(f"{w}/np{n}")) for n in (1, 2, 4)}
+piece = re.compile(r"fluid_\d+_\d+\.vtr")
 for n in (2, 4):
     split = {f for f in files[n] if ".rank" not in f}
+    frames = {f for f in split if f.endswith(".pvtr")}
+    pieces = {f for f in split if piece.fullmatch(f)}
+    assert frames and pieces == {f"{f[:-5]}_{r}.vtr" for f in frames for r in range(n)}, (n, sorted(frames), sorted(pieces))
+    assert all(f in open(f"{w}/np{n}/fluid.pvd").read() for f in frames), (n, frames)
+    split = (split - frames - pieces) | {f[:-5] + ".vtr" for f in frames}
     assert split == files[1] - {"spinup.bin", "spinup.bin.wall", "state.bin", "fluid.bin"}, (n, split ^ files[1])
 print(f"2 and 4 ranks: {compared // 2} summary values equal the serial run's; L/L_drag {s[2]['L_final_over_Ldrag']}, "
       f"plane crossings {s[2]['grains_crossing_planes']}, {len(files[2])} files")

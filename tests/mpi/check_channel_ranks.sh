@@ -2,7 +2,7 @@
 # lesdem-channel under mpirun: the smoke case at 1 rank (the serial path) and at 2 and 4 ranks
 # (z-slabs) gives the same summary to 1e-9 relative (u_tau, tau_w, u_bulk, re_tau, the steps
 # equal); a run stopped after 6 steps and resumed from its per-rank checkpoints equals, value
-# for value, the one run straight through; a VTK snapshot at 2 ranks is the whole grid's file;
+# for value, the one run straight through; a VTK snapshot at 2 ranks is a .pvtr of one piece per rank;
 # a resume at another rank count is refused naming the missing file.
 #   check_channel_ranks.sh LESDEM_CHANNEL MPIEXEC [MPIEXEC_PREFLAGS...]
 set -euo pipefail
@@ -38,11 +38,17 @@ for key in ("steps", "u_tau", "tau_w", "u_bulk", "re_tau", "simulated_time"):
     assert a[key] == b[key], (key, a[key], b[key])
 print("2 ranks: resumed run equals the straight one:", {k: a[k] for k in ("steps", "u_tau")})
 PY
-# VTK snapshots at 2 ranks: the whole grid's file, written once (the same size as one rank's).
+# VTK snapshots at 2 ranks: a .pvtr listing each rank's piece, each piece of half the planes
+# (the flow's arrays of a piece take half the one-rank file's bytes, its header and x, y a
+# whole copy: together the pieces exceed the one-rank file by less than one header each).
 run 1 --set vtk_snapshots=1 --out "$work/vtk1"
 run 2 --set vtk_snapshots=1 --out "$work/vtk2"
-[ "$(stat -c %s "$work/vtk1/channel_0.vtr")" = "$(stat -c %s "$work/vtk2/channel_0.vtr")" ] || { echo "the 2-rank snapshot is not the whole grid's"; exit 1; }
-grep -q channel_0.vtr "$work/vtk2/channel.pvd"
+grep -q channel_0.pvtr "$work/vtk2/channel.pvd"
+grep -q 'Source="channel_0_0.vtr"' "$work/vtk2/channel_0.pvtr"
+grep -q 'Source="channel_0_1.vtr"' "$work/vtk2/channel_0.pvtr"
+one=$(stat -c %s "$work/vtk1/channel_0.vtr")
+pieces=$(( $(stat -c %s "$work/vtk2/channel_0_0.vtr") + $(stat -c %s "$work/vtk2/channel_0_1.vtr") ))
+[ "$pieces" -gt "$one" ] && [ "$pieces" -lt $(( one + 4096 )) ] || { echo "the 2-rank pieces ($pieces bytes) do not split the 1-rank snapshot ($one bytes)"; exit 1; }
 # Another rank count finds no checkpoint of its own.
 if run 4 --resume "$work/np2" --out "$work/wrong" 2> "$work/wrong.err"; then
   echo "a 4-rank resume of a 2-rank run was accepted"; exit 1

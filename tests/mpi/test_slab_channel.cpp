@@ -34,6 +34,7 @@
 #include "lesdem/parallel.hpp"
 #include "lesdem/stepper/watchdog.hpp"
 
+#include "common/vtk_file.hpp"
 #include "mpi/slab_compare.hpp"
 
 using namespace lesdem;
@@ -126,7 +127,7 @@ TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for b
   CHECK(resumed.steps() == run.steps());
 }
 
-TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, written by rank 0", "[mpi][channel][vtk]") {
+TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, written by rank 0, or its planes in per-rank pieces", "[mpi][channel][vtk]") {
   const parallel::Mpi comm;
   const Geo g(2.0, 1.0, 1.0, 8, 6, 12, grid::GeometricStretching{2.0});
   const FluidProperties props{1000.0, 1e-3};
@@ -161,7 +162,43 @@ TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, writ
     const std::string a = bytes(one), b = bytes(split);
     CHECK(a.size() > 10000);
     CHECK(a == b);
-    std::filesystem::remove(one), std::filesystem::remove(split);
+    std::filesystem::remove(split);
+  }
+  // The same frame as pieces, each rank writing its own planes: end to end, in z order, the
+  // pieces hold the one-rank file's arrays bit for bit, and the .pvtr lists each piece with
+  // its planes (12 planes: 12, 6 + 6, 3 x 4 at 1, 2, 4 ranks).
+  const auto listed = dir / ("lesdem_vtk_pieces_" + std::to_string(comm.size()) + ".pvtr");
+  io::write_flow_pieces(listed, slab, {io::VtkArray("eps", std::span<const double>(eps_mine))});  // every rank
+  if (comm.rank() == 0) {
+    const test::VtkFile whole_file(one);
+    std::ifstream is(listed);
+    const std::string list{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
+    CHECK(list.find("WholeExtent=\"0 8 0 6 0 12\"") != std::string::npos);
+    const std::vector<std::string> cell_arrays{"velocity", "p", "nu_t", "eps"};
+    std::vector<std::vector<double>> joined(cell_arrays.size());
+    std::vector<double> z_faces;
+    for (int r = 0; r < comm.size(); ++r) {
+      const ZSlab s = z_slab(12, comm.size(), r);
+      const std::string name = listed.stem().string() + "_" + std::to_string(r) + ".vtr";
+      CHECK(list.find("<Piece Extent=\"0 8 0 6 " + std::to_string(s.k_begin) + " " + std::to_string(s.k_end()) + "\" Source=\"" +
+                      name + "\"/>") != std::string::npos);
+      const test::VtkFile piece(dir / name);
+      // the piece's own extents count from its first plane (ParaView reads it at its place)
+      CHECK(piece.has("<Piece Extent=\"0 8 0 6 " + std::to_string(s.k_begin) + " " + std::to_string(s.k_end()) + "\">"));
+      CHECK(piece.read<double>("x") == whole_file.read<double>("x"));
+      CHECK(piece.read<double>("y") == whole_file.read<double>("y"));
+      const auto z = piece.read<double>("z");
+      REQUIRE(z.size() == static_cast<std::size_t>(s.nz) + 1);
+      z_faces.insert(z_faces.end(), z.begin() + (r == 0 ? 0 : 1), z.end());  // neighbours share a face
+      for (std::size_t a = 0; a < cell_arrays.size(); ++a) {
+        const auto v = piece.read<double>(cell_arrays[a]);
+        joined[a].insert(joined[a].end(), v.begin(), v.end());
+      }
+      std::filesystem::remove(dir / name);
+    }
+    CHECK(z_faces == whole_file.read<double>("z"));
+    for (std::size_t a = 0; a < cell_arrays.size(); ++a) CHECK(joined[a] == whole_file.read<double>(cell_arrays[a]));
+    std::filesystem::remove(one), std::filesystem::remove(listed);
   }
   // An extra array of the whole grid's cells on a split flow is refused on every rank, nothing written.
   if (comm.size() > 1) {

@@ -1,19 +1,83 @@
 // SPDX-License-Identifier: MIT
-// A channel flow's state as a ParaView .vtr: the staggered velocity averaged to cell centres
-// (ParaView has no notion of faces), the pressure, the eddy viscosity where the subgrid model
-// stores one, and any further cell arrays the caller has (a void fraction, say).
+// A channel flow's state as a ParaView .vtr (or, over MPI ranks, a .pvtr of per-rank pieces):
+// the staggered velocity averaged to cell centres (ParaView has no notion of faces), the
+// pressure, the eddy viscosity where the subgrid model stores one, and any further cell
+// arrays the caller has (a void fraction, say).
 #pragma once
 #include <cstddef>
+#include <exception>
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lesdem/core/error.hpp"
+#include "lesdem/fluid/z_slab.hpp"
 #include "lesdem/io/vtk.hpp"
+#include "lesdem/io/vtk_pieces.hpp"
 #include "lesdem/parallel/gather.hpp"
 
 namespace lesdem::io {
+
+namespace detail {
+/// The cell arrays of the planes of `flow` held here: the velocity averaged to the cell
+/// centres, the pressure and (where the subgrid model stores one) the eddy viscosity.
+struct FlowCells {
+  std::vector<double> vel, p, nu_t;
+  template <class Flow>
+  explicit FlowCells(const Flow& flow) {
+    const auto& grid = flow.grid();
+    const int nx = grid.nx(), ny = grid.ny();
+    int nz = grid.nz();
+    if constexpr (requires { flow.slab().nz; }) nz = flow.slab().nz;
+    const auto sx = static_cast<std::size_t>(nx), sy = static_cast<std::size_t>(ny);
+    const std::size_t cells = sx * sy * static_cast<std::size_t>(nz);
+    vel.resize(3 * cells), p.resize(cells), nu_t.resize(Flow::has_nu_t ? cells : 0);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t c = static_cast<std::size_t>(i) + sx * (static_cast<std::size_t>(j) + sy * static_cast<std::size_t>(k));
+          vel[3 * c] = 0.5 * (flow.u()(i, j, k) + flow.u()(i + 1, j, k));
+          vel[3 * c + 1] = 0.5 * (flow.v()(i, j, k) + flow.v()(i, j + 1, k));
+          vel[3 * c + 2] = 0.5 * (flow.w()(i, j, k) + flow.w()(i, j, k + 1));
+          p[c] = flow.p()(i, j, k);
+          if constexpr (Flow::has_nu_t) nu_t[c] = flow.nu_t()(i, j, k);
+        }
+  }
+  /// The arrays as the file lists them, `extra` after the flow's own.
+  template <class Flow>
+  std::vector<VtkArray> arrays(const Flow&, const std::vector<VtkArray>& extra) const {
+    std::vector<VtkArray> a{VtkArray("velocity", std::span<const double>(vel), 3), VtkArray("p", std::span<const double>(p))};
+    if constexpr (Flow::has_nu_t) a.emplace_back("nu_t", std::span<const double>(nu_t));
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+};
+
+/// The x and z cell-face coordinates of the whole grid (y comes from the grid as it is).
+template <class Grid>
+std::pair<std::vector<double>, std::vector<double>> xz_faces(const Grid& grid) {
+  std::vector<double> x(static_cast<std::size_t>(grid.nx()) + 1), z(static_cast<std::size_t>(grid.nz()) + 1);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i) * grid.dx();
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = static_cast<double>(k) * grid.dz();
+  return {std::move(x), std::move(z)};
+}
+
+/// A fault in `extra` over ranks (not one tuple per cell held here; not Float64 where the
+/// arrays are gathered), decided alike on every rank so that none waits in a later
+/// collective; thrown on every rank, before anything is written.
+template <class Comm>
+void check_extra_over_ranks(const Comm& comm, const std::vector<VtkArray>& extra, std::size_t cells, bool gathered) {
+  std::string fault;
+  for (const auto& a : extra)
+    if ((gathered && std::string(a.vtk_type()) != "Float64") || a.tuples() != cells)
+      fault = "VTK array '" + a.name() + "' over ranks: " + std::to_string(a.tuples()) + " " + a.vtk_type() + " tuples";
+  if (parallel::any_rank(comm, !fault.empty()))
+    throw Error(fault.empty() ? "VTK extra arrays (another rank's)" : fault, "refused",
+                std::string(gathered ? "Float64, " : "") + "one tuple per cell of this rank's planes");
+}
+}  // namespace detail
 
 /// Writes `flow` (a fluid::ChannelFlow<...>) to `path` as a rectilinear grid on its cell
 /// faces: cell arrays "velocity" (3 components, the mean of each cell's two faces), "p",
@@ -21,59 +85,103 @@ namespace lesdem::io {
 /// atomically; a wrongly sized extra array is refused with lesdem::Error, nothing written.
 /// A flow in z slabs over MPI ranks: every rank calls it with its own planes' cells in
 /// `extra` (Float64 arrays), the planes are gathered in order onto rank 0, and rank 0 writes
-/// the whole grid's file, the same as one rank would write.
+/// the whole grid's file, the same as one rank would write (write_flow_pieces writes the
+/// same frame without the gather).
 template <class Flow>
 void write_flow_vtr(const std::filesystem::path& path, const Flow& flow, const std::vector<VtkArray>& extra = {}) {
   const auto& grid = flow.grid();
-  const int nx = grid.nx(), ny = grid.ny(), nz_all = grid.nz();
+  const int nz_all = grid.nz();
   int nz = nz_all;  // the planes held here
   if constexpr (requires { flow.slab().nz; }) nz = flow.slab().nz;
-  const auto sx = static_cast<std::size_t>(nx), sy = static_cast<std::size_t>(ny), sz = static_cast<std::size_t>(nz);
-  const std::size_t cells = sx * sy * sz;
-  std::vector<double> vel(3 * cells), p(cells), nu_t(Flow::has_nu_t ? cells : 0);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = static_cast<std::size_t>(i) + sx * (static_cast<std::size_t>(j) + sy * static_cast<std::size_t>(k));
-        vel[3 * c] = 0.5 * (flow.u()(i, j, k) + flow.u()(i + 1, j, k));
-        vel[3 * c + 1] = 0.5 * (flow.v()(i, j, k) + flow.v()(i, j + 1, k));
-        vel[3 * c + 2] = 0.5 * (flow.w()(i, j, k) + flow.w()(i, j, k + 1));
-        p[c] = flow.p()(i, j, k);
-        if constexpr (Flow::has_nu_t) nu_t[c] = flow.nu_t()(i, j, k);
-      }
+  detail::FlowCells mine(flow);
   std::vector<std::vector<double>> gathered;  // over ranks: the whole grid's arrays, on rank 0
   std::vector<VtkArray> more = extra;
   if (nz != nz_all) {
     if constexpr (requires { flow.comm(); }) {
       const auto& comm = flow.comm();
-      std::string fault;  // decided alike on every rank, so that none waits in a gather
-      for (const auto& a : extra)
-        if (std::string(a.vtk_type()) != "Float64" || a.tuples() != cells)
-          fault = "VTK array '" + a.name() + "' over ranks: " + std::to_string(a.tuples()) + " " + a.vtk_type() + " tuples";
-      if (parallel::any_rank(comm, !fault.empty()))
-        throw Error(fault.empty() ? "write_flow_vtr extra arrays (another rank's)" : fault, "refused",
-                    "Float64, one tuple per cell of this rank's planes");
-      auto gather = [&](std::span<const double> mine) { return parallel::gather_to_root(comm, mine); };
-      gathered.push_back(gather(vel)), gathered.push_back(gather(p));
-      if constexpr (Flow::has_nu_t) gathered.push_back(gather(nu_t));
+      detail::check_extra_over_ranks(comm, extra, mine.p.size(), true);
+      auto gather = [&](std::span<const double> values) { return parallel::gather_to_root(comm, values); };
+      gathered.push_back(gather(mine.vel)), gathered.push_back(gather(mine.p));
+      if constexpr (Flow::has_nu_t) gathered.push_back(gather(mine.nu_t));
       for (const auto& a : extra)
         gathered.push_back(gather(std::span<const double>(static_cast<const double*>(a.data()), a.values())));
       if (comm.rank() != 0) return;
-      vel = std::move(gathered[0]), p = std::move(gathered[1]);
-      if constexpr (Flow::has_nu_t) nu_t = std::move(gathered[2]);
+      mine.vel = std::move(gathered[0]), mine.p = std::move(gathered[1]);
+      if constexpr (Flow::has_nu_t) mine.nu_t = std::move(gathered[2]);
       const std::size_t first_extra = Flow::has_nu_t ? 3 : 2;
       more.clear();
       for (std::size_t e = 0; e < extra.size(); ++e)
         more.emplace_back(extra[e].name(), std::span<const double>(gathered[first_extra + e]), extra[e].components());
     }
   }
-  std::vector<double> x(sx + 1), z(static_cast<std::size_t>(nz_all) + 1);
-  for (std::size_t i = 0; i <= sx; ++i) x[i] = static_cast<double>(i) * grid.dx();
-  for (std::size_t k = 0; k < z.size(); ++k) z[k] = static_cast<double>(k) * grid.dz();
-  std::vector<VtkArray> arrays{VtkArray("velocity", std::span<const double>(vel), 3), VtkArray("p", std::span<const double>(p))};
-  if constexpr (Flow::has_nu_t) arrays.emplace_back("nu_t", std::span<const double>(nu_t));
-  arrays.insert(arrays.end(), more.begin(), more.end());
-  write_vtr(path, x, grid.y_faces(), z, arrays);
+  const auto [x, z] = detail::xz_faces(grid);
+  write_vtr(path, x, grid.y_faces(), z, mine.arrays(flow, more));
+}
+
+/// Writes `flow` as a .pvtr at `path` and one .vtr piece per rank that holds planes, named
+/// `<stem>_<rank>.vtr` beside it: each rank writes its own planes (their cells and `extra`,
+/// as write_flow_vtr takes them), no rank gathers the grid. The .pvtr is written by rank 0
+/// after every piece is complete, so it never lists a missing file; a piece that cannot be
+/// written throws lesdem::Error on every rank and no .pvtr is written. A serial flow is one
+/// piece. Collective over the flow's ranks.
+template <class Flow>
+void write_flow_pieces(const std::filesystem::path& path, const Flow& flow, const std::vector<VtkArray>& extra = {}) {
+  const auto& grid = flow.grid();
+  int k_begin = 0, nz = grid.nz(), rank = 0, ranks = 1;
+  if constexpr (requires { flow.slab().nz; }) k_begin = flow.slab().k_begin, nz = flow.slab().nz;
+  if constexpr (requires { flow.comm(); }) rank = flow.comm().rank(), ranks = flow.comm().size();
+  const detail::FlowCells mine(flow);
+  // (serial: write_vtr refuses a wrongly sized array before writing, and then no .pvtr follows)
+  if constexpr (requires { flow.comm(); }) detail::check_extra_over_ranks(flow.comm(), extra, mine.p.size(), false);
+  auto piece_name = [&](int r) { return path.stem().string() + "_" + std::to_string(r) + ".vtr"; };
+  const auto [x, z] = detail::xz_faces(grid);
+  const auto sx = x.size(), sy = grid.y_faces().size();
+  // A rank that fails to write its piece (a full disk, say) must not leave the others waiting:
+  // the outcome is agreed on, which also holds rank 0 until every piece is on disk.
+  std::string failed;
+  if (nz > 0) {
+    try {
+      const std::span<const double> z_mine(z.data() + k_begin, static_cast<std::size_t>(nz) + 1);
+      write_vtr(path.parent_path() / piece_name(rank), x, grid.y_faces(), z_mine, mine.arrays(flow, extra), {},
+                {0, 0, static_cast<std::size_t>(k_begin)});
+    } catch (const std::exception& e) {
+      if constexpr (!requires { flow.comm(); }) throw;
+      failed = e.what();
+    }
+  }
+  if constexpr (requires { flow.comm(); })
+    if (parallel::any_rank(flow.comm(), !failed.empty()))
+      throw Error("VTK piece " + (failed.empty() ? std::string("of another rank") : piece_name(rank)), failed.empty() ? "not written" : failed,
+                  "every rank's piece written");
+  if (rank != 0) return;
+  std::vector<VtkArrayInfo> declared;
+  for (const auto& a : mine.arrays(flow, extra)) declared.push_back(VtkArrayInfo::of(a));
+  std::vector<VtkPiece> pieces;
+  for (int r = 0; r < ranks; ++r) {
+    int kb = k_begin, n = nz;
+    if constexpr (requires { flow.comm(); }) {
+      const auto s = fluid::z_slab(grid.nz(), ranks, r);
+      kb = s.k_begin, n = s.nz;
+    }
+    if (n > 0) pieces.push_back({{0, 0, static_cast<std::size_t>(kb)}, {sx, sy, static_cast<std::size_t>(n) + 1}, piece_name(r)});
+  }
+  write_pvtr(path, {sx, sy, z.size()}, declared, pieces);
+}
+
+/// One frame of `flow` in `dir` under `stem`: over several ranks the pieces and their .pvtr
+/// (write_flow_pieces), otherwise one .vtr (write_flow_vtr). Returns the file name a .pvd
+/// lists. Collective over the flow's ranks.
+template <class Flow>
+std::string write_flow_frame(const std::filesystem::path& dir, const std::string& stem, const Flow& flow,
+                             const std::vector<VtkArray>& extra = {}) {
+  int ranks = 1;
+  if constexpr (requires { flow.comm(); }) ranks = flow.comm().size();
+  if (ranks > 1) {
+    write_flow_pieces(dir / (stem + ".pvtr"), flow, extra);
+    return stem + ".pvtr";
+  }
+  write_flow_vtr(dir / (stem + ".vtr"), flow, extra);
+  return stem + ".vtr";
 }
 
 }  // namespace lesdem::io

@@ -3,6 +3,7 @@
 // grains), .vti (image data: bed height maps) and a .pvd collection for time series. Inputs
 // are plain spans of numbers, so io depends on no solver type. All files are atomic.
 #pragma once
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstdio>
@@ -167,8 +168,11 @@ inline void data_section(std::string& xml, VtkAppendedFile& f, const char* tag,
   xml += std::string("   </") + tag + ">\n";
 }
 
-inline std::string extent(std::size_t nx, std::size_t ny, std::size_t nz) {
-  return "0 " + std::to_string(nx - 1) + " 0 " + std::to_string(ny - 1) + " 0 " + std::to_string(nz - 1);
+// Point index ranges of a structured data set of nx x ny x nz points whose first point is
+// `first` in the whole grid (0 0 0 but for a piece of a parallel file).
+inline std::string extent(std::size_t nx, std::size_t ny, std::size_t nz, std::array<std::size_t, 3> first = {}) {
+  auto range = [](std::size_t a, std::size_t n) { return std::to_string(a) + " " + std::to_string(a + n - 1); };
+  return range(first[0], nx) + " " + range(first[1], ny) + " " + range(first[2], nz);
 }
 
 // VTK counts cells of a structured grid as the product of max(points - 1, 1) per axis.
@@ -179,11 +183,13 @@ inline std::size_t cells_along(std::size_t points) { return points > 1 ? points 
 /// Writes a .vtr rectilinear grid. x, y, z: point (cell-face) coordinates, m, sizes
 /// nx+1, ny+1, nz+1 (>= 1 each; a size-1 axis is a flat direction). Cell arrays hold one
 /// tuple per cell, point arrays one per point, x fastest. Staggered fields should be
-/// interpolated to cell centres by the caller.
+/// interpolated to cell centres by the caller. `first`: the index of this grid's first point
+/// in a larger one, when the file is a piece of a .pvtr (vtk_pieces.hpp); its extents then
+/// count from there.
 inline void write_vtr(const std::filesystem::path& path, std::span<const double> x,
                       std::span<const double> y, std::span<const double> z,
                       const std::vector<VtkArray>& cell_data,
-                      const std::vector<VtkArray>& point_data = {}) {
+                      const std::vector<VtkArray>& point_data = {}, std::array<std::size_t, 3> first = {}) {
   if (x.empty() || y.empty() || z.empty())
     throw Error("VTK rectilinear coordinates", "an empty axis", "at least one coordinate per axis");
   const std::size_t px = x.size(), py = y.size(), pz = z.size();
@@ -191,7 +197,7 @@ inline void write_vtr(const std::filesystem::path& path, std::span<const double>
                        "rectilinear cell");
   detail::check_tuples(point_data, px * py * pz, "rectilinear point");
   detail::VtkAppendedFile f;
-  const std::string ext = detail::extent(px, py, pz);
+  const std::string ext = detail::extent(px, py, pz, first);
   std::string xml = detail::vtk_file_open("RectilinearGrid");
   xml += " <RectilinearGrid WholeExtent=\"" + ext + "\">\n  <Piece Extent=\"" + ext + "\">\n";
   detail::data_section(xml, f, "PointData", point_data);
