@@ -21,16 +21,16 @@
 namespace lesdem::io {
 
 namespace detail {
-/// The cell arrays of the planes of `flow` held here: the velocity averaged to the cell
-/// centres, the pressure and (where the subgrid model stores one) the eddy viscosity.
+/// The cell arrays of the planes of `flow` held here (a ChannelFlow's slab: every plane on one
+/// rank): the velocity averaged to the cell centres, the pressure and (where the subgrid
+/// model stores one) the eddy viscosity.
 struct FlowCells {
   std::vector<double> vel, p, nu_t;
+  bool with_nu_t = false;  // the flow stores an eddy viscosity (Flow::has_nu_t)
   template <class Flow>
-  explicit FlowCells(const Flow& flow) {
+  explicit FlowCells(const Flow& flow) : with_nu_t(Flow::has_nu_t) {
     const auto& grid = flow.grid();
-    const int nx = grid.nx(), ny = grid.ny();
-    int nz = grid.nz();
-    if constexpr (requires { flow.slab().nz; }) nz = flow.slab().nz;
+    const int nx = grid.nx(), ny = grid.ny(), nz = flow.slab().nz;
     const auto sx = static_cast<std::size_t>(nx), sy = static_cast<std::size_t>(ny);
     const std::size_t cells = sx * sy * static_cast<std::size_t>(nz);
     vel.resize(3 * cells), p.resize(cells), nu_t.resize(Flow::has_nu_t ? cells : 0);
@@ -46,10 +46,9 @@ struct FlowCells {
         }
   }
   /// The arrays as the file lists them, `extra` after the flow's own.
-  template <class Flow>
-  std::vector<VtkArray> arrays(const Flow&, const std::vector<VtkArray>& extra) const {
+  std::vector<VtkArray> arrays(const std::vector<VtkArray>& extra) const {
     std::vector<VtkArray> a{VtkArray("velocity", std::span<const double>(vel), 3), VtkArray("p", std::span<const double>(p))};
-    if constexpr (Flow::has_nu_t) a.emplace_back("nu_t", std::span<const double>(nu_t));
+    if (with_nu_t) a.emplace_back("nu_t", std::span<const double>(nu_t));
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
@@ -64,15 +63,15 @@ std::pair<std::vector<double>, std::vector<double>> xz_faces(const Grid& grid) {
   return {std::move(x), std::move(z)};
 }
 
-/// A fault in `extra` over ranks (not one tuple per cell held here; not Float64 where the
-/// arrays are gathered), decided alike on every rank so that none waits in a later
-/// collective; thrown on every rank, before anything is written.
+/// A fault in `extra` (not one tuple per cell held here; not Float64 where the arrays are
+/// gathered), decided alike on every rank so that none waits in a later collective; thrown
+/// on every rank, before anything is written.
 template <class Comm>
 void check_extra_over_ranks(const Comm& comm, const std::vector<VtkArray>& extra, std::size_t cells, bool gathered) {
   std::string fault;
   for (const auto& a : extra)
     if ((gathered && std::string(a.vtk_type()) != "Float64") || a.tuples() != cells)
-      fault = "VTK array '" + a.name() + "' over ranks: " + std::to_string(a.tuples()) + " " + a.vtk_type() + " tuples";
+      fault = "VTK array '" + a.name() + "' of rank " + std::to_string(comm.rank()) + ": " + std::to_string(a.tuples()) + " " + a.vtk_type() + " tuples";
   if (parallel::any_rank(comm, !fault.empty()))
     throw Error(fault.empty() ? "VTK extra arrays (another rank's)" : fault, "refused",
                 std::string(gathered ? "Float64, " : "") + "one tuple per cell of this rank's planes");
@@ -90,32 +89,27 @@ void check_extra_over_ranks(const Comm& comm, const std::vector<VtkArray>& extra
 template <class Flow>
 void write_flow_vtr(const std::filesystem::path& path, const Flow& flow, const std::vector<VtkArray>& extra = {}) {
   const auto& grid = flow.grid();
-  const int nz_all = grid.nz();
-  int nz = nz_all;  // the planes held here
-  if constexpr (requires { flow.slab().nz; }) nz = flow.slab().nz;
   detail::FlowCells mine(flow);
-  std::vector<std::vector<double>> gathered;  // over ranks: the whole grid's arrays, on rank 0
   std::vector<VtkArray> more = extra;
-  if (nz != nz_all) {
-    if constexpr (requires { flow.comm(); }) {
-      const auto& comm = flow.comm();
-      detail::check_extra_over_ranks(comm, extra, mine.p.size(), true);
-      auto gather = [&](std::span<const double> values) { return parallel::gather_to_root(comm, values); };
-      gathered.push_back(gather(mine.vel)), gathered.push_back(gather(mine.p));
-      if constexpr (Flow::has_nu_t) gathered.push_back(gather(mine.nu_t));
-      for (const auto& a : extra)
-        gathered.push_back(gather(std::span<const double>(static_cast<const double*>(a.data()), a.values())));
-      if (comm.rank() != 0) return;
-      mine.vel = std::move(gathered[0]), mine.p = std::move(gathered[1]);
-      if constexpr (Flow::has_nu_t) mine.nu_t = std::move(gathered[2]);
-      const std::size_t first_extra = Flow::has_nu_t ? 3 : 2;
-      more.clear();
-      for (std::size_t e = 0; e < extra.size(); ++e)
-        more.emplace_back(extra[e].name(), std::span<const double>(gathered[first_extra + e]), extra[e].components());
-    }
+  std::vector<std::vector<double>> gathered;  // the whole grid's arrays on rank 0; `more` views them
+  if (flow.slab().nz != grid.nz()) {  // over ranks: the planes gathered onto rank 0
+    const auto& comm = flow.comm();
+    detail::check_extra_over_ranks(comm, extra, mine.p.size(), true);
+    auto gather = [&](std::span<const double> values) { return parallel::gather_to_root(comm, values); };
+    gathered.push_back(gather(mine.vel)), gathered.push_back(gather(mine.p));
+    if constexpr (Flow::has_nu_t) gathered.push_back(gather(mine.nu_t));
+    for (const auto& a : extra)
+      gathered.push_back(gather(std::span<const double>(static_cast<const double*>(a.data()), a.values())));
+    if (comm.rank() != 0) return;
+    mine.vel = std::move(gathered[0]), mine.p = std::move(gathered[1]);
+    if constexpr (Flow::has_nu_t) mine.nu_t = std::move(gathered[2]);
+    const std::size_t first_extra = Flow::has_nu_t ? 3 : 2;
+    more.clear();
+    for (std::size_t e = 0; e < extra.size(); ++e)
+      more.emplace_back(extra[e].name(), std::span<const double>(gathered[first_extra + e]), extra[e].components());
   }
   const auto [x, z] = detail::xz_faces(grid);
-  write_vtr(path, x, grid.y_faces(), z, mine.arrays(flow, more));
+  write_vtr(path, x, grid.y_faces(), z, mine.arrays(more));
 }
 
 /// Writes `flow` as a .pvtr at `path` and one .vtr piece per rank that holds planes, named
@@ -127,44 +121,36 @@ void write_flow_vtr(const std::filesystem::path& path, const Flow& flow, const s
 template <class Flow>
 void write_flow_pieces(const std::filesystem::path& path, const Flow& flow, const std::vector<VtkArray>& extra = {}) {
   const auto& grid = flow.grid();
-  int k_begin = 0, nz = grid.nz(), rank = 0, ranks = 1;
-  if constexpr (requires { flow.slab().nz; }) k_begin = flow.slab().k_begin, nz = flow.slab().nz;
-  if constexpr (requires { flow.comm(); }) rank = flow.comm().rank(), ranks = flow.comm().size();
+  const auto& comm = flow.comm();
+  const auto& slab = flow.slab();
   const detail::FlowCells mine(flow);
-  // (serial: write_vtr refuses a wrongly sized array before writing, and then no .pvtr follows)
-  if constexpr (requires { flow.comm(); }) detail::check_extra_over_ranks(flow.comm(), extra, mine.p.size(), false);
+  detail::check_extra_over_ranks(comm, extra, mine.p.size(), false);
+  const std::vector<VtkArray> arrays = mine.arrays(extra);
   auto piece_name = [&](int r) { return path.stem().string() + "_" + std::to_string(r) + ".vtr"; };
   const auto [x, z] = detail::xz_faces(grid);
   const auto sx = x.size(), sy = grid.y_faces().size();
   // A rank that fails to write its piece (a full disk, say) must not leave the others waiting:
   // the outcome is agreed on, which also holds rank 0 until every piece is on disk.
   std::string failed;
-  if (nz > 0) {
+  if (slab.nz > 0) {
     try {
-      const std::span<const double> z_mine(z.data() + k_begin, static_cast<std::size_t>(nz) + 1);
-      write_vtr(path.parent_path() / piece_name(rank), x, grid.y_faces(), z_mine, mine.arrays(flow, extra), {},
-                {0, 0, static_cast<std::size_t>(k_begin)});
+      const std::span<const double> z_mine(z.data() + slab.k_begin, static_cast<std::size_t>(slab.nz) + 1);
+      write_vtr(path.parent_path() / piece_name(comm.rank()), x, grid.y_faces(), z_mine, arrays, {},
+                {0, 0, static_cast<std::size_t>(slab.k_begin)});
     } catch (const std::exception& e) {
-      if constexpr (!requires { flow.comm(); }) throw;
       failed = e.what();
     }
   }
-  if constexpr (requires { flow.comm(); })
-    if (parallel::any_rank(flow.comm(), !failed.empty()))
-      throw Error("VTK piece " + (failed.empty() ? std::string("of another rank") : piece_name(rank)), failed.empty() ? "not written" : failed,
-                  "every rank's piece written");
-  if (rank != 0) return;
+  if (parallel::any_rank(comm, !failed.empty()))
+    throw Error("VTK piece " + (failed.empty() ? std::string("of another rank") : piece_name(comm.rank())),
+                failed.empty() ? "not written" : failed, "every rank's piece written");
+  if (comm.rank() != 0) return;
   std::vector<VtkArrayInfo> declared;
-  for (const auto& a : mine.arrays(flow, extra)) declared.push_back(VtkArrayInfo::of(a));
+  for (const auto& a : arrays) declared.push_back(VtkArrayInfo::of(a));
   std::vector<VtkPiece> pieces;
-  for (int r = 0; r < ranks; ++r) {
-    int kb = k_begin, n = nz;
-    if constexpr (requires { flow.comm(); }) {
-      const auto s = fluid::z_slab(grid.nz(), ranks, r);
-      kb = s.k_begin, n = s.nz;
-    }
-    if (n > 0) pieces.push_back({{0, 0, static_cast<std::size_t>(kb)}, {sx, sy, static_cast<std::size_t>(n) + 1}, piece_name(r)});
-  }
+  for (int r = 0; r < comm.size(); ++r)
+    if (const auto s = fluid::z_slab(grid.nz(), comm.size(), r); s.nz > 0)
+      pieces.push_back({{0, 0, static_cast<std::size_t>(s.k_begin)}, {sx, sy, static_cast<std::size_t>(s.nz) + 1}, piece_name(r)});
   write_pvtr(path, {sx, sy, z.size()}, declared, pieces);
 }
 
@@ -174,9 +160,7 @@ void write_flow_pieces(const std::filesystem::path& path, const Flow& flow, cons
 template <class Flow>
 std::string write_flow_frame(const std::filesystem::path& dir, const std::string& stem, const Flow& flow,
                              const std::vector<VtkArray>& extra = {}) {
-  int ranks = 1;
-  if constexpr (requires { flow.comm(); }) ranks = flow.comm().size();
-  if (ranks > 1) {
+  if (flow.comm().size() > 1) {
     write_flow_pieces(dir / (stem + ".pvtr"), flow, extra);
     return stem + ".pvtr";
   }
