@@ -197,6 +197,9 @@ Outcome analyse_dune_run(DuneStudy& study, const Grains& grains, const InitialPi
   build_bed(study.map, grains);
   o.final_geom = analysis::measure_dune(study.map, study.dune);
   analysis::write_vti(out / "bed_final.vti", study.map);
+  // Every frame, also those after the dune dissolved (what is left of it, followed to the
+  // run's end); the analysis below reads only the frames while it is a dune.
+  study.tracker.table().write(out / "dune_all.csv");
   o.t_dissolved = truncate_at_dissolution(study.tracker);
   if (std::isfinite(o.t_dissolved) && !quiet)
     std::cerr << "lesdem-barchan: the dune kept less than half its volume from t = " << o.t_dissolved

@@ -3,6 +3,7 @@
 // SGS models, forcing, time scheme, statistics).
 #pragma once
 #include "lesdem/fluid/channel_flow.hpp"
+#include "lesdem/fluid/column_set.hpp"
 #include "lesdem/fluid/equations/incompressible.hpp"
 #include "lesdem/fluid/equations/volume_averaged.hpp"
 #include "lesdem/fluid/field.hpp"

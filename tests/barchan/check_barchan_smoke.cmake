@@ -39,13 +39,26 @@ string(REGEX MATCH "\"fixed_bed_max_grain_displacement_m\": ([0-9.e+-]+)" _ "${s
 if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 1e-5)
   message(FATAL_ERROR "fixed bed moved by ${CMAKE_MATCH_1} m (expected < 1e-5 m)")
 endif()
-foreach(f fixed_bed_profiles.csv report.md dune.csv dune_normalised.csv flux.csv timeseries.csv tracked_grain_force.csv horn_grains.csv
+foreach(f fixed_bed_profiles.csv report.md dune.csv dune_all.csv dune_normalised.csv flux.csv timeseries.csv tracked_grain_force.csv horn_grains.csv
           force_pdf_x.csv pile_profile.csv grains.pvd bed.pvd fluid.pvd grains_0.vtp bed_0.vti fluid_0.vtr
           bed_pile.vti bed_final.vti spinup.bin pile.bin state.bin fluid.bin)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "missing output ${OUT}/${f}")
   endif()
 endforeach()
+# dune_all.csv holds every frame: dune.csv's (the frames while the pile is a dune) first,
+# then any after the dune dissolved.
+file(STRINGS ${OUT}/dune.csv _dune)
+file(STRINGS ${OUT}/dune_all.csv _all)
+list(LENGTH _dune _n_dune)
+list(LENGTH _all _n_all)
+if(_n_all LESS _n_dune OR _n_dune LESS 2)
+  message(FATAL_ERROR "dune_all.csv has ${_n_all} lines, dune.csv ${_n_dune}: expected the frames of dune.csv and any after")
+endif()
+list(SUBLIST _all 0 ${_n_dune} _head)
+if(NOT _head STREQUAL _dune)
+  message(FATAL_ERROR "dune_all.csv does not start with dune.csv's frames")
+endif()
 file(REMOVE_RECURSE ${OUT}_resumed ${OUT}_damaged)
 # --resume continues the stopped run to a later end time.
 run_smoke("--resume" --resume ${OUT} --out ${OUT}_resumed --set t_end=0.05)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 lesdem_add_test_area(lesdem_tests_coupling coupling test_drag.cpp test_advisor.cpp test_voidfraction.cpp test_grain_weights.cpp
-  test_coupled.cpp
+  test_coupled.cpp test_sampler_columns.cpp
   test_parameter_sweep.cpp)
 
 if(TARGET lesdem-settling)

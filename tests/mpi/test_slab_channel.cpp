@@ -127,9 +127,12 @@ TEST_CASE("slab channel: a restart from per-rank checkpoints continues bit for b
   CHECK(resumed.steps() == run.steps());
 }
 
-TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, written by rank 0, or its planes in per-rank pieces", "[mpi][channel][vtk]") {
+namespace {
+// The VTK frame of a flow of nz planes over the ranks: gathered, and as per-rank pieces.
+void check_vtk_frames(int nz) {
   const parallel::Mpi comm;
-  const Geo g(2.0, 1.0, 1.0, 8, 6, 12, grid::GeometricStretching{2.0});
+  INFO("nz " << nz << ", " << comm.size() << " ranks");
+  const Geo g(2.0, 1.0, 1.0, 8, 6, nz, grid::GeometricStretching{2.0});
   const FluidProperties props{1000.0, 1e-3};
   Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Serial> whole(g, props);
   Flow<sgs::Wale, time::LowStorageRK3<time::ExplicitDiffusion>, parallel::Mpi> slab(g, props, {}, {}, {}, comm);
@@ -147,11 +150,12 @@ TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, writ
   lay(whole, 0), lay(slab, slab.slab().k_begin);
   // An extra cell array (a void fraction, say) of each rank's own cells, the global cell index in it.
   const std::size_t plane = 8 * 6, first = static_cast<std::size_t>(slab.slab().k_begin) * plane;
-  std::vector<double> eps_whole(12 * plane), eps_mine(static_cast<std::size_t>(slab.slab().nz) * plane);
+  std::vector<double> eps_whole(static_cast<std::size_t>(nz) * plane), eps_mine(static_cast<std::size_t>(slab.slab().nz) * plane);
   for (std::size_t c = 0; c < eps_whole.size(); ++c) eps_whole[c] = 0.4 + 1e-3 * static_cast<double>(c);
   for (std::size_t c = 0; c < eps_mine.size(); ++c) eps_mine[c] = eps_whole[first + c];
   const auto dir = std::filesystem::temp_directory_path();
-  const auto one = dir / ("lesdem_vtk_one_" + std::to_string(comm.size()) + ".vtr"), split = dir / ("lesdem_vtk_split_" + std::to_string(comm.size()) + ".vtr");
+  const std::string tag = std::to_string(nz) + "_" + std::to_string(comm.size());
+  const auto one = dir / ("lesdem_vtk_one_" + tag + ".vtr"), split = dir / ("lesdem_vtk_split_" + tag + ".vtr");
   if (comm.rank() == 0) io::write_flow_vtr(one, whole, {io::VtkArray("eps", std::span<const double>(eps_whole))});
   io::write_flow_vtr(split, slab, {io::VtkArray("eps", std::span<const double>(eps_mine))});  // every rank
   if (comm.rank() == 0) {
@@ -166,20 +170,26 @@ TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, writ
   }
   // The same frame as pieces, each rank writing its own planes: end to end, in z order, the
   // pieces hold the one-rank file's arrays bit for bit, and the .pvtr lists each piece with
-  // its planes (12 planes: 12, 6 + 6, 3 x 4 at 1, 2, 4 ranks).
-  const auto listed = dir / ("lesdem_vtk_pieces_" + std::to_string(comm.size()) + ".pvtr");
+  // its planes (12 planes: 12, 6 + 6, 3 x 4 at 1, 2, 4 ranks; 9 planes: 9, 5 + 4, and at
+  // 4 ranks 3 + 3 + 3 with none on the last rank, which writes no piece and is not listed).
+  const auto listed = dir / ("lesdem_vtk_pieces_" + tag + ".pvtr");
   io::write_flow_pieces(listed, slab, {io::VtkArray("eps", std::span<const double>(eps_mine))});  // every rank
   if (comm.rank() == 0) {
     const test::VtkFile whole_file(one);
     std::ifstream is(listed);
     const std::string list{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
-    CHECK(list.find("WholeExtent=\"0 8 0 6 0 12\"") != std::string::npos);
+    CHECK(list.find("WholeExtent=\"0 8 0 6 0 " + std::to_string(nz) + "\"") != std::string::npos);
     const std::vector<std::string> cell_arrays{"velocity", "p", "nu_t", "eps"};
     std::vector<std::vector<double>> joined(cell_arrays.size());
     std::vector<double> z_faces;
     for (int r = 0; r < comm.size(); ++r) {
-      const ZSlab s = z_slab(12, comm.size(), r);
+      const ZSlab s = z_slab(nz, comm.size(), r);
       const std::string name = listed.stem().string() + "_" + std::to_string(r) + ".vtr";
+      if (s.nz == 0) {
+        CHECK(list.find(name) == std::string::npos);
+        CHECK_FALSE(std::filesystem::exists(dir / name));
+        continue;
+      }
       CHECK(list.find("<Piece Extent=\"0 8 0 6 " + std::to_string(s.k_begin) + " " + std::to_string(s.k_end()) + "\" Source=\"" +
                       name + "\"/>") != std::string::npos);
       const test::VtkFile piece(dir / name);
@@ -189,7 +199,7 @@ TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, writ
       CHECK(piece.read<double>("y") == whole_file.read<double>("y"));
       const auto z = piece.read<double>("z");
       REQUIRE(z.size() == static_cast<std::size_t>(s.nz) + 1);
-      z_faces.insert(z_faces.end(), z.begin() + (r == 0 ? 0 : 1), z.end());  // neighbours share a face
+      z_faces.insert(z_faces.end(), z.begin() + (z_faces.empty() ? 0 : 1), z.end());  // neighbours share a face
       for (std::size_t a = 0; a < cell_arrays.size(); ++a) {
         const auto v = piece.read<double>(cell_arrays[a]);
         joined[a].insert(joined[a].end(), v.begin(), v.end());
@@ -206,6 +216,12 @@ TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, writ
                       Catch::Contains("one tuple per cell of this rank's planes"));
     CHECK_FALSE(std::filesystem::exists(dir / "lesdem_vtk_bad.vtr"));
   }
+}
+}  // namespace
+
+TEST_CASE("slab channel: the VTK of a flow over ranks is the one-rank file, written by rank 0, or its planes in per-rank pieces", "[mpi][channel][vtk]") {
+  check_vtk_frames(12);
+  check_vtk_frames(9);  // at 4 ranks the last holds no plane
 }
 
 TEST_CASE("slab channel: the watchdog scans each rank's planes and stops every rank, naming the global cell", "[mpi][channel][watchdog]") {

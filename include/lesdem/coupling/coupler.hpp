@@ -26,6 +26,7 @@
 #include "lesdem/coupling/grain_weights.hpp"
 #include "lesdem/coupling/void_fraction_field.hpp"
 #include "lesdem/dem/field.hpp"
+#include "lesdem/fluid/column_set.hpp"
 #include "lesdem/fluid/field.hpp"
 
 namespace lesdem::coupling {
@@ -126,10 +127,17 @@ class Coupler {
     const std::size_t n = grains.size();  // over slabs: the rank's own grains (its ghosts follow them in p)
     const auto* x = p.template data<dem::field::Position>();
     const auto* r = p.template data<dem::field::Radius>();
-    // Derived fluid fields are needed only up to the highest grain (+ the stencil).
+    auto pos = [&](std::size_t i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2] - z_origin_); };
+    // Derived fluid fields are needed only up to the highest grain (+ the stencil), and only
+    // in the cell columns round the grains (a quarter of a dune's floor).
     const double top = parallel_max("lesdem::coupling::top", 0, static_cast<std::ptrdiff_t>(n), 0.0,
                                     [&](std::ptrdiff_t i) { return x[3 * i + 1] + r[i]; });
-    sampler_.update(fluid, last_dt_, grid_.locate_y(top) + 3);
+    if constexpr (FluidSampler<Forces, Grid>::stored_fields > 0) {
+      mark_grain_columns(n, pos);
+      sampler_.update(fluid, last_dt_, grid_.locate_y(top) + 3, &columns_);
+    } else {
+      sampler_.update(fluid, last_dt_, grid_.locate_y(top) + 3);
+    }
     eps_interval_ = last_dt_;
     last_dt_ = dt;
     // A grain must fit the channel: larger than the domain, its void fraction wraps onto itself.
@@ -139,7 +147,6 @@ class Coupler {
     if (dmax > lmin)
       throw Error("coupling: largest grain diameter", lesdem::detail::to_text(dmax),
                   "<= the smallest domain length (" + lesdem::detail::to_text(lmin) + " m)");
-    auto pos = [&](std::size_t i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2] - z_origin_); };
     if constexpr (need_eps) {
       weights_.build(policy_.void_fraction, grid_, n, pos, [&](std::size_t i) { return r[i]; });
       eps_.update(grid_, weights_, [&](std::size_t i) { return 4.18879020478639098 * r[i] * r[i] * r[i]; },
@@ -367,9 +374,21 @@ class Coupler {
     });
   }
 
+  // The cell columns the sampler's stencils read at the n grains' positions pos(i).
+  template <class Pos>
+  void mark_grain_columns(std::size_t n, const Pos& pos) {
+    columns_.reset(grid_.nx(), grid_.nz());
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 p = pos(i);
+      columns_.mark_around(p.x(), p.z(), grid_.dx(), grid_.dz());
+    }
+    columns_.finish();
+  }
+
   Policy policy_;
   Grid grid_;  // a copy: the coupler must not dangle when its stepper moves
   FluidSampler<Forces, Grid> sampler_;
+  fluid::ColumnSet columns_;  // the cell columns round the grains, for the sampler
   CellIndex cells_;
   GrainWeights weights_;
   VoidFractionField eps_;

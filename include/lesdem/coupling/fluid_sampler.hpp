@@ -13,6 +13,7 @@
 #include "lesdem/core/vec3.hpp"
 #include "lesdem/coupling/force/fluid_force.hpp"
 #include "lesdem/coupling/interpolation.hpp"
+#include "lesdem/fluid/column_set.hpp"
 #include "lesdem/fluid/field.hpp"
 #include "lesdem/fluid/halo.hpp"
 #include "lesdem/fluid/metrics.hpp"
@@ -78,28 +79,33 @@ class FluidSampler {
   /// Recomputes the derived fields from the fluid's current state; dt is the time since
   /// the previous update (for Du/Dt; ignored on the first call). Only rows j < j_end are
   /// computed (the rows the grains can sample; -1: all): a bed near the floor does not pay
-  /// for the whole channel.
+  /// for the whole channel. Given `columns` (finished), only those cell columns are: every
+  /// column a later sample()'s stencil reads must be in it (ColumnSet::mark_neighbourhood
+  /// of each sampled point's cell); the others keep stale values.
   template <class Fluid>
-  void update(const Fluid& fl, double dt, int j_end = -1) {
+  void update(const Fluid& fl, double dt, int j_end = -1, const fluid::ColumnSet* columns = nullptr) {
     j_end = j_end < 0 ? grid_.ny() : std::min(j_end, grid_.ny());
     density_ = fl.properties().density;
     viscosity_ = fl.properties().viscosity;
     drive_ = fl.driving_acceleration();
     if constexpr (need_gradp) {
-      zero_rows(gradp_, j_end);  // the rows subtract_gradient accumulates into
-      fluid::ops::subtract_gradient(metrics_, gradp_.x, gradp_.y, gradp_.z, fl.p(), -1.0, j_end);  // = +grad p
+      zero_rows(gradp_, j_end, columns);  // the rows subtract_gradient accumulates into
+      fluid::ops::subtract_gradient(metrics_, gradp_.x, gradp_.y, gradp_.z, fl.p(), -1.0, j_end, columns);  // = +grad p
     }
     if constexpr (need_visc)
       fluid::ops::momentum_rhs<false>(metrics_, fl.u(), fl.v(), fl.w(), viscosity_, nullptr, visc_.x, visc_.y, visc_.z,
-                                 {.advection = false, .diffusion = true, .wall_normal_diffusion = true, .j_end = j_end});
+                                 {.advection = false, .diffusion = true, .wall_normal_diffusion = true, .j_end = j_end,
+                                  .columns = columns});
     if constexpr (need_dudt) {
       // Du/Dt = du/dt + (u . grad) u, the advective part as the fluid computes it (-H_adv).
       fluid::ops::momentum_rhs<false>(metrics_, fl.u(), fl.v(), fl.w(), 0.0, nullptr, dudt_.x, dudt_.y, dudt_.z,
-                                 {.advection = true, .diffusion = false, .wall_normal_diffusion = false, .j_end = j_end});
+                                 {.advection = true, .diffusion = false, .wall_normal_diffusion = false, .j_end = j_end,
+                                  .columns = columns});
       const bool have_prev = has_prev_ && dt > 0.0;
       // The previous velocity is kept on the band and a margin above it (rows a bed's
       // grains reach next interval); a row that enters the grains' reach from beyond the
-      // margin gets du/dt = 0 for one interval.
+      // margin gets du/dt = 0 for one interval. It is kept on every column, since the grains
+      // reach other columns next interval.
       const int keep = std::min(j_end + 1 + std::max(8, j_end / 2), grid_.ny() + 1);
       auto combine = [&](fluid::Field& a, const fluid::Field& now, fluid::Field& before) {
         double* A = a.data();
@@ -109,8 +115,11 @@ class FluidSampler {
         parallel_for("lesdem::coupling::dudt", 0, a.nz(), [&](std::ptrdiff_t k) {
           for (int j = 0; j < rows; ++j) {
             const bool prev = have_prev && j < prev_rows_;
-            for (std::ptrdiff_t q = a.index(0, j, static_cast<int>(k)), e = q + a.nx(); q < e; ++q)
-              A[q] = (prev ? (N[q] - B[q]) / dt : 0.0) - A[q];
+            const std::ptrdiff_t row = a.index(0, j, static_cast<int>(k));
+            const fluid::RowSegments seg = fluid::row_segments(columns, static_cast<int>(k), a.nx());
+            for (int s = 0; s < seg.count; ++s)
+              for (std::ptrdiff_t q = row + seg.begin(s), e = row + seg.end(s); q < e; ++q)
+                A[q] = (prev ? (N[q] - B[q]) / dt : 0.0) - A[q];
           }
           std::copy(N + a.index(-1, -1, static_cast<int>(k)), N + a.index(-1, kept, static_cast<int>(k)), B + a.index(-1, -1, static_cast<int>(k)));
         });
@@ -121,7 +130,7 @@ class FluidSampler {
       prev_rows_ = keep;
       has_prev_ = true;
     }
-    if constexpr (need_vort) compute_vorticity(fl, j_end);
+    if constexpr (need_vort) compute_vorticity(fl, j_end, columns);
   }
 
   /// The state carried from one interval to the next (the previous velocity for Du/Dt),
@@ -165,13 +174,21 @@ class FluidSampler {
   }
 
  private:
-  // Zeroes the face rows j < j_end of each field (ghost columns of those rows included).
-  static void zero_rows(detail::FaceTriple& f, int j_end) {
+  // Zeroes the face rows j < j_end of each field (ghost columns of those rows included), or
+  // given `columns` only those columns' faces of the rows.
+  static void zero_rows(detail::FaceTriple& f, int j_end, const fluid::ColumnSet* columns) {
     for (fluid::Field* a : {&f.x, &f.y, &f.z}) {
       const int rows = std::min(j_end, a->ny());
       double* A = a->data();
-      parallel_for("lesdem::coupling::zero_rows", 0, a->nz(), [&](std::ptrdiff_t k) {
-        std::fill(A + a->index(-1, 0, static_cast<int>(k)), A + a->index(-1, rows, static_cast<int>(k)), 0.0);
+      parallel_for("lesdem::coupling::zero_rows", 0, a->nz(), [&](std::ptrdiff_t kk) {
+        const int k = static_cast<int>(kk);
+        if (!columns) {
+          std::fill(A + a->index(-1, 0, k), A + a->index(-1, rows, k), 0.0);
+          return;
+        }
+        const fluid::RowSegments seg = columns->row(k);
+        for (int j = 0; j < rows; ++j)
+          for (int s = 0; s < seg.count; ++s) std::fill(A + a->index(seg.begin(s), j, k), A + a->index(seg.end(s), j, k), 0.0);
       });
     }
   }
@@ -179,7 +196,7 @@ class FluidSampler {
   // Vorticity at cell centres from centred differences of the face velocities averaged to
   // the centres (second order in the interior, one-sided next to the walls).
   template <class Fluid>
-  void compute_vorticity(const Fluid& fl, int j_end) {
+  void compute_vorticity(const Fluid& fl, int j_end, const fluid::ColumnSet* columns) {
     const auto& u = fl.u();
     const auto& v = fl.v();
     const auto& w = fl.w();
@@ -193,14 +210,17 @@ class FluidSampler {
       for (int j = 0; j < std::min(j_end, ny); ++j) {
         const int jp = std::min(j + 1, ny - 1), jm = std::max(j - 1, 0);
         const double hy = grid_.yc(jp) - grid_.yc(jm);
-        for (int i = 0; i < nx; ++i) {
-          const int ip = (i + 1) % nx, im = (i + nx - 1) % nx;
-          const double dwdy = (wc(i, jp, k) - wc(i, jm, k)) / hy, dudy = (uc(i, jp, k) - uc(i, jm, k)) / hy;
-          const double dvdz = (vc(i, j, kp) - vc(i, j, km)) / (2 * dz), dudz = (uc(i, j, kp) - uc(i, j, km)) / (2 * dz);
-          const double dvdx = (vc(ip, j, k) - vc(im, j, k)) / (2 * dx), dwdx = (wc(ip, j, k) - wc(im, j, k)) / (2 * dx);
-          vort_.x(i, j, k) = dwdy - dvdz;
-          vort_.y(i, j, k) = dudz - dwdx;
-          vort_.z(i, j, k) = dvdx - dudy;
+        const fluid::RowSegments seg = fluid::row_segments(columns, k, nx);
+        for (int s = 0; s < seg.count; ++s) {
+          for (int i = seg.begin(s); i < seg.end(s); ++i) {
+            const int ip = (i + 1) % nx, im = (i + nx - 1) % nx;
+            const double dwdy = (wc(i, jp, k) - wc(i, jm, k)) / hy, dudy = (uc(i, jp, k) - uc(i, jm, k)) / hy;
+            const double dvdz = (vc(i, j, kp) - vc(i, j, km)) / (2 * dz), dudz = (uc(i, j, kp) - uc(i, j, km)) / (2 * dz);
+            const double dvdx = (vc(ip, j, k) - vc(im, j, k)) / (2 * dx), dwdx = (wc(ip, j, k) - wc(im, j, k)) / (2 * dx);
+            vort_.x(i, j, k) = dwdy - dvdz;
+            vort_.y(i, j, k) = dudz - dwdx;
+            vort_.z(i, j, k) = dvdx - dudy;
+          }
         }
       }
     });

@@ -45,11 +45,13 @@ struct SlabHalo {
     const std::size_t plane_all = static_cast<std::size_t>(nx) * ny * components;
     const std::size_t band = static_cast<std::size_t>(nx) * std::min(rows, ny) * components;
     // Pack the band rows of `count` planes from `first` (planes are plane_all apart).
+    send_buffer.resize(band * static_cast<std::size_t>(halo)), recv_buffer.resize(send_buffer.size());
     auto exchange = [&](int send_first, int to, int recv_first, int from, bool add, int tag) {
-      std::vector<double> out(band * static_cast<std::size_t>(halo)), in(out.size());
+      std::vector<double>& out = send_buffer;
+      const std::vector<double>& in = recv_buffer;
       for (int k = 0; k < halo; ++k)
         std::copy_n(cells.data() + plane_all * static_cast<std::size_t>(send_first + k), band, out.data() + band * static_cast<std::size_t>(k));
-      comm.sendrecv(std::span<const double>(out), to, std::span<double>(in), from, tag);
+      comm.sendrecv(std::span<const double>(out), to, std::span<double>(recv_buffer), from, tag);
       for (int k = 0; k < halo; ++k) {
         double* o = cells.data() + plane_all * static_cast<std::size_t>(recv_first + k);
         const double* q = in.data() + band * static_cast<std::size_t>(k);
@@ -66,6 +68,11 @@ struct SlabHalo {
     exchange(nz, next, 0, prev, false, 503);            // my top own planes -> next's lower halo
     return rows;
   }
+  /// The exchanges' packed planes, kept between calls so that an interval allocates nothing
+  /// once the band has been as high before.
+  ///@{
+  mutable std::vector<double> send_buffer, recv_buffer;
+  ///@}
 };
 
 /// The coupling engine of a scene over z slabs, with the interface of Coupler

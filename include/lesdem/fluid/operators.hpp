@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lesdem/core/parallel.hpp"
+#include "lesdem/fluid/column_set.hpp"
 #include "lesdem/fluid/detail/loops.hpp"
 #include "lesdem/fluid/field.hpp"
 #include "lesdem/fluid/metrics.hpp"
@@ -42,22 +43,39 @@ inline void divergence(const Metrics& m, const Field& u, const Field& v, const F
   });
 }
 
-/// u -= c grad(p) on every interior face (v on j = 1..ny-1; wall faces stay 0). Needs p's
-/// periodic ghosts (i = -1, k = -1).
-inline void subtract_gradient(const Metrics& m, Field& u, Field& v, Field& w, const Field& p, double c, int j_end = -1) {
+namespace segmented {
+// Segmented = false is the whole-row loop as the fluid runs it (bounds 0 and nx known to the
+// compiler); true visits a ColumnSet's segments.
+template <bool Segmented>
+void subtract_gradient_rows(const Metrics& m, Field& u, Field& v, Field& w, const Field& p, double c, int j_end,
+                            const ColumnSet* columns) {
   double* U = u.data(); double* V = v.data(); double* W = w.data();
   const double* P = p.data();
   const auto sj = u.stride_j(), sk = u.stride_k();
   for_rows("lesdem::fluid::project", m, 0, j_end < 0 ? m.ny : std::min(j_end, m.ny), [&](int j, int k) {
     const double cx = c * m.idx, cz = c * m.idz, cy = j > 0 ? c * m.idyc[j + 1] : 0.0;
     const std::ptrdiff_t c0 = u.index(0, j, k);
-    for (int i = 0; i < m.nx; ++i) {
-      const std::ptrdiff_t q = c0 + i;
-      U[q] -= cx * (P[q] - P[q - 1]);
-      W[q] -= cz * (P[q] - P[q - sk]);
-      V[q] -= cy * (P[q] - P[q - sj]);
+    const RowSegments seg = Segmented ? columns->row(k) : RowSegments{nullptr, nullptr, 1, m.nx};
+    for (int s = 0; s < seg.count; ++s) {
+      const int i_begin = Segmented ? seg.begins[s] : 0, i_end = Segmented ? seg.ends[s] : m.nx;
+      for (int i = i_begin; i < i_end; ++i) {
+        const std::ptrdiff_t q = c0 + i;
+        U[q] -= cx * (P[q] - P[q - 1]);
+        W[q] -= cz * (P[q] - P[q - sk]);
+        V[q] -= cy * (P[q] - P[q - sj]);
+      }
     }
   });
+}
+}  // namespace segmented
+
+/// u -= c grad(p) on every interior face (v on j = 1..ny-1; wall faces stay 0). Needs p's
+/// periodic ghosts (i = -1, k = -1). Rows j < j_end only (-1: all) and, given `columns`,
+/// only the faces of those cell columns.
+inline void subtract_gradient(const Metrics& m, Field& u, Field& v, Field& w, const Field& p, double c, int j_end = -1,
+                              const ColumnSet* columns = nullptr) {
+  if (columns) segmented::subtract_gradient_rows<true>(m, u, v, w, p, c, j_end, columns);
+  else segmented::subtract_gradient_rows<false>(m, u, v, w, p, c, j_end, nullptr);
 }
 
 /// Which terms momentum_rhs computes.
@@ -66,20 +84,13 @@ struct RhsTerms {
   bool diffusion = true;              ///< viscous (and SGS) diffusion; default true
   bool wall_normal_diffusion = true;  ///< false: d/dy(nu d u_i/dy) left to an implicit solve
   int j_end = -1;                     ///< compute rows j < j_end only (-1: all); the coupling's near-bed fields
+  const ColumnSet* columns = nullptr; ///< compute these cell columns only (null: all); where the coupling's grains sit
 };
 
-/// H = -div(u u) (skew-symmetric form) + div(2 nu_eff S) for u, v, w on interior faces
-/// (v on j = 1..ny-1). nut == nullptr: constant nu, Laplacian form (exact for div u = 0);
-/// otherwise nu_eff = nu + nu_t with nu_t at centres (ghosts: periodic, and minus the
-/// interior value at walls so that edge averages vanish there). All ghosts must be valid.
-///
-/// Skew-symmetric advection: for each control volume, (1/2V) sum_f F_f u_nb(f), with face
-/// mass fluxes averaged from the pressure cells' fluxes. It is the divergence form minus
-/// u/2 times the control volume's continuity defect, so sum(u . H V) = 0 exactly for any
-/// velocity field on any stretching (discrete kinetic energy is conserved).
-template <bool Variable>
-void momentum_rhs(const Metrics& m, const Field& u, const Field& v, const Field& w, double nu,
-                  const Field* nut, Field& hu, Field& hv, Field& hw, RhsTerms terms = {}) {
+namespace segmented {
+template <bool Variable, bool Segmented>
+void momentum_rhs_rows(const Metrics& m, const Field& u, const Field& v, const Field& w, double nu, const Field* nut, Field& hu,
+                       Field& hv, Field& hw, const RhsTerms& terms) {
   const double* U = u.data(); const double* V = v.data(); const double* W = w.data();
   const double* N = Variable ? nut->data() : nullptr;
   double* HU = hu.data(); double* HV = hv.data(); double* HW = hw.data();
@@ -93,89 +104,110 @@ void momentum_rhs(const Metrics& m, const Field& u, const Field& v, const Field&
     const std::ptrdiff_t c0 = u.index(0, j, k);
     const bool vrow = j > 0;  // v faces j = 1..ny-1 are unknowns
     const double hdyc = vrow ? 0.5 * m.idyc[j + 1] : 0.0;
-    for (int i = 0; i < m.nx; ++i) {
-      const std::ptrdiff_t c = c0 + i;
-      // ---------------- u at (i dx, yc(j), (k+1/2) dz)
-      {
-        const double fe = 0.5 * (U[c] + U[c + 1]), fw = 0.5 * (U[c - 1] + U[c]);
-        const double fn = 0.5 * (V[c + sj] + V[c + sj - 1]), fs = 0.5 * (V[c] + V[c - 1]);
-        const double ft = 0.5 * (W[c + sk] + W[c + sk - 1]), fb = 0.5 * (W[c] + W[c - 1]);
-        const double conv = 0.5 * ((fe * U[c + 1] - fw * U[c - 1]) * idx + (fn * U[c + sj] - fs * U[c - sj]) * idyj +
-                                   (ft * U[c + sk] - fb * U[c - sk]) * idz);
-        double d;
-        if constexpr (!Variable) {
-          d = nu * ((U[c + 1] - 2.0 * U[c] + U[c - 1]) * idx2 + (U[c + sk] - 2.0 * U[c] + U[c - sk]) * idz2) +
-              dify * nu * ((U[c + sj] - U[c]) * idycn - (U[c] - U[c - sj]) * idycs) * idyj;
-        } else {
-          const double ne = nu + N[c], nw = nu + N[c - 1];
-          const double nn = nu + 0.25 * (N[c] + N[c - 1] + N[c + sj] + N[c + sj - 1]);
-          const double ns = nu + 0.25 * (N[c] + N[c - 1] + N[c - sj] + N[c - sj - 1]);
-          const double nt = nu + 0.25 * (N[c] + N[c - 1] + N[c + sk] + N[c + sk - 1]);
-          const double nb = nu + 0.25 * (N[c] + N[c - 1] + N[c - sk] + N[c - sk - 1]);
-          d = 2.0 * (ne * (U[c + 1] - U[c]) - nw * (U[c] - U[c - 1])) * idx2 +
-              (nn * (dify * (U[c + sj] - U[c]) * idycn + (V[c + sj] - V[c + sj - 1]) * idx) -
-               ns * (dify * (U[c] - U[c - sj]) * idycs + (V[c] - V[c - 1]) * idx)) * idyj +
-              (nt * ((U[c + sk] - U[c]) * idz + (W[c + sk] - W[c + sk - 1]) * idx) -
-               nb * ((U[c] - U[c - sk]) * idz + (W[c] - W[c - 1]) * idx)) * idz;
+    const RowSegments seg = Segmented ? terms.columns->row(k) : RowSegments{nullptr, nullptr, 1, m.nx};
+    for (int s = 0; s < seg.count; ++s) {
+      const int i_begin = Segmented ? seg.begins[s] : 0, i_end = Segmented ? seg.ends[s] : m.nx;
+      for (int i = i_begin; i < i_end; ++i) {
+        const std::ptrdiff_t c = c0 + i;
+        // ---------------- u at (i dx, yc(j), (k+1/2) dz)
+        {
+          const double fe = 0.5 * (U[c] + U[c + 1]), fw = 0.5 * (U[c - 1] + U[c]);
+          const double fn = 0.5 * (V[c + sj] + V[c + sj - 1]), fs = 0.5 * (V[c] + V[c - 1]);
+          const double ft = 0.5 * (W[c + sk] + W[c + sk - 1]), fb = 0.5 * (W[c] + W[c - 1]);
+          const double conv = 0.5 * ((fe * U[c + 1] - fw * U[c - 1]) * idx + (fn * U[c + sj] - fs * U[c - sj]) * idyj +
+                                     (ft * U[c + sk] - fb * U[c - sk]) * idz);
+          double d;
+          if constexpr (!Variable) {
+            d = nu * ((U[c + 1] - 2.0 * U[c] + U[c - 1]) * idx2 + (U[c + sk] - 2.0 * U[c] + U[c - sk]) * idz2) +
+                dify * nu * ((U[c + sj] - U[c]) * idycn - (U[c] - U[c - sj]) * idycs) * idyj;
+          } else {
+            const double ne = nu + N[c], nw = nu + N[c - 1];
+            const double nn = nu + 0.25 * (N[c] + N[c - 1] + N[c + sj] + N[c + sj - 1]);
+            const double ns = nu + 0.25 * (N[c] + N[c - 1] + N[c - sj] + N[c - sj - 1]);
+            const double nt = nu + 0.25 * (N[c] + N[c - 1] + N[c + sk] + N[c + sk - 1]);
+            const double nb = nu + 0.25 * (N[c] + N[c - 1] + N[c - sk] + N[c - sk - 1]);
+            d = 2.0 * (ne * (U[c + 1] - U[c]) - nw * (U[c] - U[c - 1])) * idx2 +
+                (nn * (dify * (U[c + sj] - U[c]) * idycn + (V[c + sj] - V[c + sj - 1]) * idx) -
+                 ns * (dify * (U[c] - U[c - sj]) * idycs + (V[c] - V[c - 1]) * idx)) * idyj +
+                (nt * ((U[c + sk] - U[c]) * idz + (W[c + sk] - W[c + sk - 1]) * idx) -
+                 nb * ((U[c] - U[c - sk]) * idz + (W[c] - W[c - 1]) * idx)) * idz;
+          }
+          HU[c] = -adv * conv + dif * d;
         }
-        HU[c] = -adv * conv + dif * d;
-      }
-      // ---------------- w at ((i+1/2) dx, yc(j), k dz)
-      {
-        const double fe = 0.5 * (U[c + 1] + U[c + 1 - sk]), fw = 0.5 * (U[c] + U[c - sk]);
-        const double fn = 0.5 * (V[c + sj] + V[c + sj - sk]), fs = 0.5 * (V[c] + V[c - sk]);
-        const double ft = 0.5 * (W[c] + W[c + sk]), fb = 0.5 * (W[c - sk] + W[c]);
-        const double conv = 0.5 * ((fe * W[c + 1] - fw * W[c - 1]) * idx + (fn * W[c + sj] - fs * W[c - sj]) * idyj +
-                                   (ft * W[c + sk] - fb * W[c - sk]) * idz);
-        double d;
-        if constexpr (!Variable) {
-          d = nu * ((W[c + 1] - 2.0 * W[c] + W[c - 1]) * idx2 + (W[c + sk] - 2.0 * W[c] + W[c - sk]) * idz2) +
-              dify * nu * ((W[c + sj] - W[c]) * idycn - (W[c] - W[c - sj]) * idycs) * idyj;
-        } else {
-          const double ne = nu + 0.25 * (N[c] + N[c + 1] + N[c - sk] + N[c + 1 - sk]);
-          const double nw = nu + 0.25 * (N[c] + N[c - 1] + N[c - sk] + N[c - 1 - sk]);
-          const double nn = nu + 0.25 * (N[c] + N[c - sk] + N[c + sj] + N[c + sj - sk]);
-          const double ns = nu + 0.25 * (N[c] + N[c - sk] + N[c - sj] + N[c - sj - sk]);
-          const double nt = nu + N[c], nb = nu + N[c - sk];
-          d = (ne * ((W[c + 1] - W[c]) * idx + (U[c + 1] - U[c + 1 - sk]) * idz) -
-               nw * ((W[c] - W[c - 1]) * idx + (U[c] - U[c - sk]) * idz)) * idx +
-              (nn * (dify * (W[c + sj] - W[c]) * idycn + (V[c + sj] - V[c + sj - sk]) * idz) -
-               ns * (dify * (W[c] - W[c - sj]) * idycs + (V[c] - V[c - sk]) * idz)) * idyj +
-              2.0 * (nt * (W[c + sk] - W[c]) - nb * (W[c] - W[c - sk])) * idz2;
+        // ---------------- w at ((i+1/2) dx, yc(j), k dz)
+        {
+          const double fe = 0.5 * (U[c + 1] + U[c + 1 - sk]), fw = 0.5 * (U[c] + U[c - sk]);
+          const double fn = 0.5 * (V[c + sj] + V[c + sj - sk]), fs = 0.5 * (V[c] + V[c - sk]);
+          const double ft = 0.5 * (W[c] + W[c + sk]), fb = 0.5 * (W[c - sk] + W[c]);
+          const double conv = 0.5 * ((fe * W[c + 1] - fw * W[c - 1]) * idx + (fn * W[c + sj] - fs * W[c - sj]) * idyj +
+                                     (ft * W[c + sk] - fb * W[c - sk]) * idz);
+          double d;
+          if constexpr (!Variable) {
+            d = nu * ((W[c + 1] - 2.0 * W[c] + W[c - 1]) * idx2 + (W[c + sk] - 2.0 * W[c] + W[c - sk]) * idz2) +
+                dify * nu * ((W[c + sj] - W[c]) * idycn - (W[c] - W[c - sj]) * idycs) * idyj;
+          } else {
+            const double ne = nu + 0.25 * (N[c] + N[c + 1] + N[c - sk] + N[c + 1 - sk]);
+            const double nw = nu + 0.25 * (N[c] + N[c - 1] + N[c - sk] + N[c - 1 - sk]);
+            const double nn = nu + 0.25 * (N[c] + N[c - sk] + N[c + sj] + N[c + sj - sk]);
+            const double ns = nu + 0.25 * (N[c] + N[c - sk] + N[c - sj] + N[c - sj - sk]);
+            const double nt = nu + N[c], nb = nu + N[c - sk];
+            d = (ne * ((W[c + 1] - W[c]) * idx + (U[c + 1] - U[c + 1 - sk]) * idz) -
+                 nw * ((W[c] - W[c - 1]) * idx + (U[c] - U[c - sk]) * idz)) * idx +
+                (nn * (dify * (W[c + sj] - W[c]) * idycn + (V[c + sj] - V[c + sj - sk]) * idz) -
+                 ns * (dify * (W[c] - W[c - sj]) * idycs + (V[c] - V[c - sk]) * idz)) * idyj +
+                2.0 * (nt * (W[c + sk] - W[c]) - nb * (W[c] - W[c - sk])) * idz2;
+          }
+          HW[c] = -adv * conv + dif * d;
         }
-        HW[c] = -adv * conv + dif * d;
-      }
-      // ---------------- v at ((i+1/2) dx, yf(j), (k+1/2) dz), j = 1..ny-1
-      if (vrow) {
-        const double ue = (U[c + 1 - sj] * dys + U[c + 1] * dyj) * hdyc, uw = (U[c - sj] * dys + U[c] * dyj) * hdyc;
-        const double vn = 0.5 * (V[c] + V[c + sj]), vs = 0.5 * (V[c - sj] + V[c]);
-        const double wt = (W[c + sk - sj] * dys + W[c + sk] * dyj) * hdyc, wb = (W[c - sj] * dys + W[c] * dyj) * hdyc;
-        const double iyc = m.idyc[j + 1];
-        const double conv = 0.5 * ((ue * V[c + 1] - uw * V[c - 1]) * idx + (vn * V[c + sj] - vs * V[c - sj]) * iyc +
-                                   (wt * V[c + sk] - wb * V[c - sk]) * idz);
-        double d;
-        const double idyn = idyj, idys = m.idy[j];
-        if constexpr (!Variable) {
-          d = nu * ((V[c + 1] - 2.0 * V[c] + V[c - 1]) * idx2 + (V[c + sk] - 2.0 * V[c] + V[c - sk]) * idz2) +
-              dify * nu * ((V[c + sj] - V[c]) * idyn - (V[c] - V[c - sj]) * idys) * iyc;
+        // ---------------- v at ((i+1/2) dx, yf(j), (k+1/2) dz), j = 1..ny-1
+        if (vrow) {
+          const double ue = (U[c + 1 - sj] * dys + U[c + 1] * dyj) * hdyc, uw = (U[c - sj] * dys + U[c] * dyj) * hdyc;
+          const double vn = 0.5 * (V[c] + V[c + sj]), vs = 0.5 * (V[c - sj] + V[c]);
+          const double wt = (W[c + sk - sj] * dys + W[c + sk] * dyj) * hdyc, wb = (W[c - sj] * dys + W[c] * dyj) * hdyc;
+          const double iyc = m.idyc[j + 1];
+          const double conv = 0.5 * ((ue * V[c + 1] - uw * V[c - 1]) * idx + (vn * V[c + sj] - vs * V[c - sj]) * iyc +
+                                     (wt * V[c + sk] - wb * V[c - sk]) * idz);
+          double d;
+          const double idyn = idyj, idys = m.idy[j];
+          if constexpr (!Variable) {
+            d = nu * ((V[c + 1] - 2.0 * V[c] + V[c - 1]) * idx2 + (V[c + sk] - 2.0 * V[c] + V[c - sk]) * idz2) +
+                dify * nu * ((V[c + sj] - V[c]) * idyn - (V[c] - V[c - sj]) * idys) * iyc;
+          } else {
+            const double ne = nu + 0.25 * (N[c] + N[c + 1] + N[c - sj] + N[c + 1 - sj]);
+            const double nw = nu + 0.25 * (N[c] + N[c - 1] + N[c - sj] + N[c - 1 - sj]);
+            const double nn = nu + N[c], ns = nu + N[c - sj];
+            const double nt = nu + 0.25 * (N[c] + N[c - sj] + N[c + sk] + N[c + sk - sj]);
+            const double nb = nu + 0.25 * (N[c] + N[c - sj] + N[c - sk] + N[c - sk - sj]);
+            d = (ne * ((V[c + 1] - V[c]) * idx + (U[c + 1] - U[c + 1 - sj]) * iyc) -
+                 nw * ((V[c] - V[c - 1]) * idx + (U[c] - U[c - sj]) * iyc)) * idx +
+                2.0 * dify * (nn * (V[c + sj] - V[c]) * idyn - ns * (V[c] - V[c - sj]) * idys) * iyc +
+                (nt * ((V[c + sk] - V[c]) * idz + (W[c + sk] - W[c + sk - sj]) * iyc) -
+                 nb * ((V[c] - V[c - sk]) * idz + (W[c] - W[c - sj]) * iyc)) * idz;
+          }
+          HV[c] = -adv * conv + dif * d;
         } else {
-          const double ne = nu + 0.25 * (N[c] + N[c + 1] + N[c - sj] + N[c + 1 - sj]);
-          const double nw = nu + 0.25 * (N[c] + N[c - 1] + N[c - sj] + N[c - 1 - sj]);
-          const double nn = nu + N[c], ns = nu + N[c - sj];
-          const double nt = nu + 0.25 * (N[c] + N[c - sj] + N[c + sk] + N[c + sk - sj]);
-          const double nb = nu + 0.25 * (N[c] + N[c - sj] + N[c - sk] + N[c - sk - sj]);
-          d = (ne * ((V[c + 1] - V[c]) * idx + (U[c + 1] - U[c + 1 - sj]) * iyc) -
-               nw * ((V[c] - V[c - 1]) * idx + (U[c] - U[c - sj]) * iyc)) * idx +
-              2.0 * dify * (nn * (V[c + sj] - V[c]) * idyn - ns * (V[c] - V[c - sj]) * idys) * iyc +
-              (nt * ((V[c + sk] - V[c]) * idz + (W[c + sk] - W[c + sk - sj]) * iyc) -
-               nb * ((V[c] - V[c - sk]) * idz + (W[c] - W[c - sj]) * iyc)) * idz;
+          HV[c] = 0.0;
         }
-        HV[c] = -adv * conv + dif * d;
-      } else {
-        HV[c] = 0.0;
       }
     }
   });
+}
+}  // namespace segmented
+
+/// H = -div(u u) (skew-symmetric form) + div(2 nu_eff S) for u, v, w on interior faces
+/// (v on j = 1..ny-1). nut == nullptr: constant nu, Laplacian form (exact for div u = 0);
+/// otherwise nu_eff = nu + nu_t with nu_t at centres (ghosts: periodic, and minus the
+/// interior value at walls so that edge averages vanish there). All ghosts must be valid.
+///
+/// Skew-symmetric advection: for each control volume, (1/2V) sum_f F_f u_nb(f), with face
+/// mass fluxes averaged from the pressure cells' fluxes. It is the divergence form minus
+/// u/2 times the control volume's continuity defect, so sum(u . H V) = 0 exactly for any
+/// velocity field on any stretching (discrete kinetic energy is conserved).
+template <bool Variable>
+void momentum_rhs(const Metrics& m, const Field& u, const Field& v, const Field& w, double nu,
+                  const Field* nut, Field& hu, Field& hv, Field& hw, RhsTerms terms = {}) {
+  if (terms.columns) segmented::momentum_rhs_rows<Variable, true>(m, u, v, w, nu, nut, hu, hv, hw, terms);
+  else segmented::momentum_rhs_rows<Variable, false>(m, u, v, w, nu, nut, hu, hv, hw, terms);
 }
 
 }  // namespace lesdem::fluid::ops

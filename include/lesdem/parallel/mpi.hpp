@@ -63,10 +63,10 @@ class Mpi {
   /// Sum over all ranks, added in rank order (the same bits on every rank, run after run).
   double sum(double x) const {
     collective(sizeof x);
-    std::vector<double> all(static_cast<std::size_t>(size_));
+    std::vector<double>& all = gathered(static_cast<std::size_t>(size_));
     MPI_Allgather(&x, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
     double s = 0.0;
-    for (double v : all) s += v;
+    for (int r = 0; r < size_; ++r) s += all[static_cast<std::size_t>(r)];
     return s;
   }
   /// Exact sum over all ranks.
@@ -96,7 +96,7 @@ class Mpi {
   void sum_in_place(std::span<double> xs) const {
     const int n = count("parallel::Mpi::sum_in_place size", xs.size());
     collective(xs.size_bytes());
-    std::vector<double> all(static_cast<std::size_t>(n) * static_cast<std::size_t>(size_));
+    std::vector<double>& all = gathered(static_cast<std::size_t>(n) * static_cast<std::size_t>(size_));
     MPI_Allgather(xs.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, comm_);
     for (int i = 0; i < n; ++i) {
       double s = 0.0;
@@ -131,6 +131,13 @@ class Mpi {
   }
 
  private:
+  // The gathered values of a sum: one buffer per thread, grown and never shrunk, so that
+  // the sums of every coupling interval allocate nothing after the first.
+  static std::vector<double>& gathered(std::size_t n) {
+    static thread_local std::vector<double> buffer;
+    if (buffer.size() < n) buffer.resize(n);
+    return buffer;
+  }
   void collective(std::size_t bytes) const {
     if (size_ > 1) ++traffic().collectives, traffic().collective_bytes += static_cast<std::int64_t>(bytes);
   }
