@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Where grains leave a dune of lesdem-barchan, from its VTK snapshots.
 
-Between consecutive snapshots (grains_N.vtp, bed_N.vti, the outline of dune.csv) it counts
+Between consecutive snapshots (grains_N.vtp, bed_N.vti, the outline of dune_all.csv, or of
+dune.csv for a run without it) it counts
 the grains inside the footprint (bed height h > --threshold under the grain) at the first
 and outside it at the second, by where they are at the second, relative to the dune then:
   behind  upstream of the crest, |z - z_c| < 0.7 W/2: the dune's base, left where it lay
@@ -51,7 +52,10 @@ def height_under(points, bed):
 
 def leak(run, threshold):
     times = snapshot_times(run)
-    dune = list(csv.DictReader(open(os.path.join(run, "dune.csv"))))
+    # The outline of every frame (dune_all.csv: also after the dune dissolved; older runs
+    # have only dune.csv, the frames while it is a dune).
+    table = "dune_all.csv" if os.path.exists(os.path.join(run, "dune_all.csv")) else "dune.csv"
+    dune = [r for r in csv.DictReader(open(os.path.join(run, table))) if r["found"] == "1"]
     ns = sorted(n for n in times if os.path.exists(os.path.join(run, f"bed_{n}.vti")))
     rows = []
     for a, b in zip(ns, ns[1:]):
