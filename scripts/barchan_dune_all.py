@@ -20,8 +20,10 @@ import plot_lib as pl  # noqa: E402
 def record(run):
     rows = [r for r in csv.DictReader(open(os.path.join(run, "dune_all.csv"))) if r["found"] == "1"]
     s = json.load(open(os.path.join(run, "summary.json")))
-    prm = s["parameters"]
-    l_drag = prm["rho_p"] / 1000.0 * prm["d"]  # rho_f = 1000 kg/m3 in every preset
+    # L_drag as the run took it: dune.csv's first length over dune_normalised.csv's.
+    first = next(csv.DictReader(open(os.path.join(run, "dune.csv"))))
+    first_norm = next(csv.DictReader(open(os.path.join(run, "dune_normalised.csv"))))
+    l_drag = float(first["L"]) / float(first_norm["L_over_Ldrag"])
     tc = s["t_c"] if s.get("t_c") else float("nan")
     v0 = float(rows[0]["volume"])
     out = [{"t": float(r["t"]), "t_over_tc": float(r["t"]) / tc, "L": float(r["L"]) / l_drag, "W": float(r["W"]) / l_drag,

@@ -48,10 +48,10 @@ struct SlabHalo {
     send_buffer.resize(band * static_cast<std::size_t>(halo)), recv_buffer.resize(send_buffer.size());
     auto exchange = [&](int send_first, int to, int recv_first, int from, bool add, int tag) {
       std::vector<double>& out = send_buffer;
-      const std::vector<double>& in = recv_buffer;
+      std::vector<double>& in = recv_buffer;
       for (int k = 0; k < halo; ++k)
         std::copy_n(cells.data() + plane_all * static_cast<std::size_t>(send_first + k), band, out.data() + band * static_cast<std::size_t>(k));
-      comm.sendrecv(std::span<const double>(out), to, std::span<double>(recv_buffer), from, tag);
+      comm.sendrecv(std::span<const double>(out), to, std::span<double>(in), from, tag);
       for (int k = 0; k < halo; ++k) {
         double* o = cells.data() + plane_all * static_cast<std::size_t>(recv_first + k);
         const double* q = in.data() + band * static_cast<std::size_t>(k);

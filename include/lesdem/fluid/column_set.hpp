@@ -73,11 +73,6 @@ class ColumnSet {
   bool contains(int i, int k) const { return mask_[at(i, k)] != 0; }
   /// Columns in the set (after finish()).
   std::size_t size() const { return count_; }
-  /// The grid's columns along x and z the set was reset for.
-  ///@{
-  int nx() const { return nx_; }
-  int nz() const { return nz_; }
-  ///@}
 
  private:
   std::size_t at(int i, int k) const {
