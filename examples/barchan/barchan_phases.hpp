@@ -66,12 +66,28 @@ inline SpinupOptions spinup_options(const Params& p, const std::filesystem::path
                        .t_after_seed = p.t_after_seed, .label = p.preset, .progress = popt};
 }
 
-/// The measurements of the coupled run: the bed map, the dune's footprint threshold, and four
-/// flux planes across the pile (upstream half radius, centre, downstream half and one radius).
+/// Mean grains per counting interval through each cross section over the intervals that
+/// start at or after `from` (s; all when none does): downstream only, or net.
+inline std::vector<double> section_means(const analysis::PlaneFluxCounter& c, double from, bool net) {
+  std::vector<double> mean(c.planes().size(), 0.0);
+  std::size_t n = 0, m0 = 0;
+  while (m0 < c.intervals() && c.interval_start(m0) < from) ++m0;
+  if (m0 == c.intervals()) m0 = 0;
+  for (std::size_t m = m0; m < c.intervals(); ++m, ++n)
+    for (std::size_t q = 0; q < mean.size(); ++q) mean[q] += net ? c.net(q, m) : c.down(q, m);
+  for (double& v : mean) v = n ? v / static_cast<double>(n) : 0.0;
+  return mean;
+}
+
+/// The measurements of the coupled run: the bed map, the dune's footprint threshold, four
+/// flux planes fixed across the pile (upstream half radius, centre, downstream half and one
+/// radius), and four cross sections that go with the dune (a quarter, half, three quarters
+/// of the way from its stoss toe to its crest, and the crest), starting on the pile's.
 inline StudyOptions study_options(const Params& p) {
   StudyOptions so{.bed = bed_grid(p.lx, p.lz, p.bed_bin), .threshold = p.threshold, .bed_bin = p.bed_bin, .planes = {},
                   .flux_interval = p.flux_interval, .lx = p.recirculate ? p.lx : 0.0, .lx_outlet = p.lx};
   for (double f : {-0.5, 0.0, 0.5, 1.0}) so.planes.push_back(p.pile_x + f * p.pile_radius);
+  so.stoss0 = p.pile_x - p.pile_radius, so.crest0 = p.pile_x;
   return so;
 }
 
@@ -217,10 +233,18 @@ Outcome analyse_dune_run(DuneStudy& study, const Grains& grains, const InitialPi
   o.horns = analyse_horn_grains(study.tracker, study.tracks, pile.ids, pile.xyz, so.bed, study.dune,
                                 HornOptions{.grain_radius = 0.5 * p.d, .pile_radius = p.pile_radius, .drag_length = l_drag,
                                             .lz = p.lz, .lx = p.recirculate ? p.lx : 0.0}, out);
-  if (write_series) write_plane_force_pdfs(study.plane_fx, study.plane_fz, out);
+  study.section_flux.table().write(out / "section_flux.csv");
+  if (write_series) {
+    write_plane_force_pdfs(study.plane_fx, study.plane_fz, out);
+    write_plane_force_pdfs(study.section_fx, study.section_fz, out, "section_force_pdf");
+  }
   o.grains_initial = static_cast<long long>(pile.ids.size()), o.grains_final = static_cast<long long>(grains.size());
   o.pile = pile.geometry, o.planes = so.planes;
   for (std::size_t q = 0; q < so.planes.size(); ++q) o.plane_net.push_back(study.flux.total_net(q));
+  o.sections = study.section_fractions;
+  o.section_from = std::isfinite(o.tc) ? 1.5 * o.tc : 0.0;  // the paper: a transient up to ~1.5 t_c, then roughly constant
+  o.section_down = section_means(study.section_flux, o.section_from, false);
+  o.section_net = section_means(study.section_flux, o.section_from, true);
   return o;
 }
 

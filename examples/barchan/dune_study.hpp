@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The barchan example's measurements during the coupled run (the paper's Section IV): the
-// bed map and dune tracker of every frame, the grain tracks, the flux planes, the resultant
-// force on every grain (the tracked grain's series, the forces of grains crossing the
-// planes) and the run's time series. The driver calls interval() after every coupling
+// bed map and dune tracker of every frame, the grain tracks, the flux planes fixed in the
+// channel, the cross sections that go with the dune (the paper's Figs. 13 and 15), the
+// resultant force on every grain (the tracked grain's series, the forces of grains crossing
+// planes and sections) and the run's time series. The driver calls interval() after every coupling
 // interval and frame() every frame_dt (both observers of lesdem::run); save()/load() carry
 // what a resumed run needs.
 #pragma once
@@ -36,6 +37,10 @@ struct StudyOptions {
   double flux_interval = 0.13;      ///< s, the paper's counting interval
   double lx = 0;                    ///< > 0: grains recirculate over this period; else the outlet is at lx_outlet
   double lx_outlet = 0;             ///< m, the open outlet (recirculating: 0)
+  /// Cross sections that go with the dune, as fractions of the way from its stoss toe to its
+  /// crest on the symmetry line (1: the crest).
+  std::vector<double> sections{0.25, 0.5, 0.75, 1.0};
+  double stoss0 = 0, crest0 = 0;    ///< m, the stoss toe and crest before the first frame (the pile's)
 };
 
 /// Every measurement state of the coupled run.
@@ -51,14 +56,29 @@ struct DuneStudy {
   io::CsvTable force_series{{"t", "Fpx", "Fpy", "Fpz", "x", "y", "z"}};
   io::CsvTable series{{"t", "t_over_tc_est", "grains", "dt", "substeps", "u_bulk", "u_tau", "wall_s"}};
   std::vector<std::vector<double>> plane_fx, plane_fz;  ///< forces of grains crossing each plane downstream, N
+  /// Grains crossing the cross sections that go with the dune, and the forces of those that
+  /// overtake them (downstream), N.
+  analysis::PlaneFluxCounter section_flux;
+  std::vector<double> section_fractions;
+  std::vector<std::vector<double>> section_fx, section_fz;
 
   /// \param initial_ids the poured grains (tracked at every frame)
   /// \param id_space one more than the largest grain id
   DuneStudy(const StudyOptions& o, std::span<const std::uint64_t> initial_ids, std::size_t id_space)
       : map(o.bed), dune(dune_options(o)), tracker(tracker_options(o)), flux(o.planes, o.flux_interval, 0.0),
-        tracks(initial_ids), forces(id_space), planes(o.planes), plane_fx(o.planes.size()), plane_fz(o.planes.size()) {
-    if (o.lx > 0) flux.set_period(o.lx);
-    else flux.set_outlet(o.lx_outlet);
+        tracks(initial_ids), forces(id_space), planes(o.planes), plane_fx(o.planes.size()), plane_fz(o.planes.size()),
+        section_flux(section_places(o.sections, o.stoss0, o.crest0), o.flux_interval, 0.0), section_fractions(o.sections),
+        section_fx(o.sections.size()), section_fz(o.sections.size()), stoss_{o.stoss0, 0.0}, crest_{o.crest0, 0.0} {
+    if (o.lx > 0) flux.set_period(o.lx), section_flux.set_period(o.lx);
+    else flux.set_outlet(o.lx_outlet), section_flux.set_outlet(o.lx_outlet);
+  }
+
+  /// Where the cross sections are at t (s): the fractions of the way from the stoss toe to
+  /// the crest, both from a straight line through the dune's last frames (so the sections
+  /// move smoothly with the dune between frames rather than jump by a bed-map bin), m.
+  std::vector<double> section_positions(double t) const {
+    const double stoss = stoss_[0] + stoss_[1] * (t - fit_t_), crest = crest_[0] + crest_[1] * (t - fit_t_);
+    return section_places(section_fractions, stoss, crest);
   }
 
   /// After every coupling interval of dt s ending at t (time of the coupled run): the
@@ -72,6 +92,11 @@ struct DuneStudy {
         const auto x = pa.template get<dem::field::Position>(i);
         force_series.add_row({t, forces.force(tracked_id, 0), forces.force(tracked_id, 1), forces.force(tracked_id, 2),
                               x[0], x[1], x[2]});
+      }
+    for (const auto& e : section_flux_update(pa, t))
+      if (e.index >= 0 && e.direction > 0) {
+        const auto id = pa.template get<dem::field::GlobalId>(static_cast<std::size_t>(e.index));
+        if (forces.follows(id)) section_fx[e.plane].push_back(forces.force(id, 0)), section_fz[e.plane].push_back(forces.force(id, 2));
       }
     const auto& events = flux.update(t, std::span<const std::uint64_t>(pa.template data<dem::field::GlobalId>(), n),
                                      std::span<const double>(pa.template data<dem::field::Position>(), 3 * n),
@@ -89,6 +114,7 @@ struct DuneStudy {
     const auto& pa = grains.particles();
     build_bed(map, grains);
     tracker.add(t, analysis::measure_dune(map, dune));
+    fit_sections();
     tracks.record(t, std::span<const std::uint64_t>(pa.template data<dem::field::GlobalId>(), pa.size()),
                   std::span<const double>(pa.template data<dem::field::Position>(), 3 * pa.size()));
   }
@@ -103,6 +129,7 @@ struct DuneStudy {
   void save(io::CheckpointWriter& w) const {
     tracker.save(w, "tracker");
     flux.save(w, "flux");
+    section_flux.save(w, "sections");
     tracks.save(w, "tracks");
     w.put("run/tracked_id", tracked_id);
   }
@@ -110,11 +137,56 @@ struct DuneStudy {
   void load(const io::CheckpointReader& r) {
     tracker.load(r, "tracker");
     flux.load(r, "flux");
+    if (r.contains("sectionsplanes")) section_flux.load(r, "sections");  // a state from before the sections: they start here
     tracks.load(r, "tracks");
     tracked_id = r.get_uint64("run/tracked_id");
+    fit_sections();
+    if (!r.contains("sectionsplanes") && !tracker.samples().empty()) section_flux.move_planes(section_positions(tracker.samples().back().t));
   }
 
  private:
+  // Intercept (m) and slope (m/s) at fit_t_ of the stoss toe's and the crest's lines.
+  double stoss_[2], crest_[2];
+  double fit_t_ = 0.0;
+
+  static std::vector<double> section_places(const std::vector<double>& fractions, double stoss, double crest) {
+    std::vector<double> x;
+    for (double f : fractions) x.push_back(stoss + f * (crest - stoss));
+    return x;
+  }
+
+  template <class Particles>
+  const std::vector<analysis::CrossingEvent>& section_flux_update(const Particles& pa, double t) {
+    const std::size_t n = pa.size();
+    const auto x = section_positions(t);
+    section_flux.move_planes(x);
+    return section_flux.update(t, std::span<const std::uint64_t>(pa.template data<dem::field::GlobalId>(), n),
+                               std::span<const double>(pa.template data<dem::field::Position>(), 3 * n),
+                               std::span<const double>(pa.template data<dem::field::Mass>(), n));
+  }
+
+  // The stoss toe and the crest of the last (up to) 8 frames with a dune, each fitted by a
+  // straight line in t; with one such frame, its places at rest; with none, unchanged.
+  void fit_sections() {
+    const auto& smp = tracker.samples();
+    std::vector<double> t, xs, xc;
+    for (std::size_t q = smp.size(); q-- > 0 && t.size() < 8;)
+      if (smp[q].found) t.push_back(smp[q].t), xs.push_back(smp[q].x_stoss), xc.push_back(smp[q].x_crest);
+    if (t.empty()) return;
+    fit_t_ = t.front();
+    auto line = [&](const std::vector<double>& x, double (&out)[2]) {
+      double mt = 0, mx = 0;
+      for (std::size_t q = 0; q < t.size(); ++q) mt += t[q], mx += x[q];
+      mt /= static_cast<double>(t.size()), mx /= static_cast<double>(t.size());
+      double stt = 0, stx = 0;
+      for (std::size_t q = 0; q < t.size(); ++q) stt += (t[q] - mt) * (t[q] - mt), stx += (t[q] - mt) * (x[q] - mx);
+      out[1] = stt > 0 ? stx / stt : 0.0;
+      out[0] = mx + out[1] * (fit_t_ - mt);
+    };
+    line(xs, stoss_);
+    line(xc, crest_);
+  }
+
   static analysis::DuneOptions dune_options(const StudyOptions& o) {
     analysis::DuneOptions d;
     d.threshold = o.threshold;

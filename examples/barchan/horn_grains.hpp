@@ -147,9 +147,9 @@ inline HornGrains analyse_horn_grains(const analysis::DuneTracker& tracker, cons
 }
 
 /// PDFs of the streamwise and spanwise forces on the grains crossing each plane downstream
-/// (force_pdf_x.csv, force_pdf_z.csv: one column per plane over a common symmetric range).
+/// (`name`_x.csv, `name`_z.csv: one column per plane over a common symmetric range).
 inline void write_plane_force_pdfs(const std::vector<std::vector<double>>& fx, const std::vector<std::vector<double>>& fz,
-                                   const std::filesystem::path& out) {
+                                   const std::filesystem::path& out, const std::string& name = "force_pdf") {
   const std::size_t np = fx.size();
   std::vector<std::string> cols{"F"};
   for (std::size_t q = 0; q < np; ++q) cols.push_back("x" + std::to_string(q));
@@ -170,8 +170,8 @@ inline void write_plane_force_pdfs(const std::vector<std::vector<double>>& fx, c
     for (std::size_t q = 0; q < np; ++q) rx.push_back(px[q][a]), rz.push_back(pz[q][a]);
     tx.add_row(rx), tz.add_row(rz);
   }
-  tx.write(out / "force_pdf_x.csv");
-  tz.write(out / "force_pdf_z.csv");
+  tx.write(out / (name + "_x.csv"));
+  tz.write(out / (name + "_z.csv"));
 }
 
 }  // namespace lesdem::examples::barchan

@@ -99,6 +99,23 @@ def main(argv):
         fig.savefig(os.path.join(out, "flux.png"), dpi=130)
         plt.close(fig)
         made.append("flux.png")
+    # Fig. 13 as the paper measures it: grains crossing cross sections that go with the dune.
+    f = rows("section_flux.csv")
+    fr = s.get("section_fractions_stoss_to_crest", [])
+    if f is not None and fr:
+        fig, ax = plt.subplots(figsize=(5.5, 3.8))
+        tt = 0.5 * (f["t_start"] + f["t_end"])
+        for q in range(len(fr)):
+            ax.plot(tt / tc if tc else tt, f[f"down_{q}"], "o-", ms=3, mfc="none",
+                    label=f"{fr[q]:.2g} of stoss toe to crest")
+        ax.set_xlabel("t / t_c" if tc else "t [s]")
+        ax.set_ylabel(f"grains overtaking the section per {par['flux_interval']:.3g} s")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "section_flux.png"), dpi=130)
+        plt.close(fig)
+        made.append("section_flux.png")
     # Fig. 14: resultant force on the tracked grain.
     if rows("tracked_grain_force.csv") is not None:
         if pl.plot_time_series(os.path.join(out, "tracked_grain_force.csv"), "t", ["Fpx", "Fpz"],
@@ -115,6 +132,16 @@ def main(argv):
             if pl.plot_curves(os.path.join(out, name), "F", cols, os.path.join(out, f"force_pdf_{comp}.png"),
                               xlabel=f"F_p{comp} [N]", labels=labels or None):
                 made.append(f"force_pdf_{comp}.png")
+    # Fig. 15 as the paper measures it: the same PDFs at the sections that go with the dune.
+    for comp in ("x", "z"):
+        name = f"section_force_pdf_{comp}.csv"
+        d = rows(name)
+        if d is not None:
+            cols = [c for c in d if c != "F"]
+            labels = [f"{x:.2g} of stoss toe to crest" for x in fr][:len(cols)]
+            if pl.plot_curves(os.path.join(out, name), "F", cols, os.path.join(out, f"section_force_pdf_{comp}.png"),
+                              xlabel=f"F_p{comp} [N]", labels=labels or None):
+                made.append(f"section_force_pdf_{comp}.png")
     # The settled pile's radial profile against the ideal cone of the same height.
     if rows("pile_profile.csv") is not None:
         if pl.plot_time_series(os.path.join(out, "pile_profile.csv"), "r_over_R", ["h_mean", "cone_h"],

@@ -510,6 +510,76 @@ TEST_CASE("plane flux counter with an x period counts recirculating grains downs
   CHECK(back.update(100.1, ids, b).size() == 1);  // grain 3 wraps past 0.97 only; 8 crosses nothing
 }
 
+TEST_CASE("plane flux counter with moving planes counts crossings of the moving sections", "[analysis][flux]") {
+  // Plane 0 moves at c = 0.02 per unit time from x = 0.1, plane 1 stays at 0.5. Grains 0..39
+  // rest at x = 0.0125 + 0.025 n; grains 100..139 move at v = 0.11 from the same places.
+  // Both the planes and the grains move linearly, so every crossing is exact: a moving grain
+  // overtakes plane 0 once, at t = (0.1 - x0) / (v - c) where x0 < 0.1, and a resting grain
+  // is passed once by it (an upstream crossing), never counted downstream.
+  const double c = 0.02, v = 0.11, dt = 0.1, interval = 1.0;
+  const int frames = 101;  // t = 0 ... 10: plane 0 goes from 0.1 to 0.3
+  PlaneFluxCounter fc({0.1, 0.5}, interval);
+  std::vector<std::uint64_t> ids;
+  for (std::uint64_t n = 0; n < 40; ++n) ids.push_back(n), ids.push_back(100 + n);
+  auto x0 = [](std::uint64_t id) { return 0.0125 + 0.025 * static_cast<double>(id % 100); };
+  std::vector<double> want_down(11, 0.0), want_up(11, 0.0);
+  double want_down1 = 0, want_up_total = 0;
+  for (std::uint64_t n = 0; n < 40; ++n) {
+    const double x = x0(n), t_moving = (0.1 - x) / (v - c), t_rest = (x - 0.1) / c;
+    if (x < 0.1 && t_moving > 0 && t_moving <= 10) want_down[static_cast<std::size_t>(std::floor(t_moving / interval))] += 1;
+    if (x >= 0.1 && t_rest > 0 && t_rest <= 10) want_up[static_cast<std::size_t>(std::floor(t_rest / interval))] += 1, want_up_total += 1;
+    if (x < 0.5 && x + v * 10 >= 0.5) want_down1 += 1;
+  }
+  for (int f = 0; f < frames; ++f) {
+    const double t = f * dt;
+    std::vector<double> pos;
+    for (auto id : ids) pos.insert(pos.end(), {x0(id) + (id >= 100 ? v * t : 0.0), 0.0, 0.0});
+    const std::vector<double> planes{0.1 + c * t, 0.5};
+    fc.move_planes(planes);
+    for (const auto& e : fc.update(t, ids, pos)) {
+      INFO("grain " << e.id << " plane " << e.plane << " t " << e.t);
+      if (e.direction > 0) CHECK(e.id >= 100);  // resting grains never count downstream
+      if (e.plane == 1) CHECK(e.direction > 0);
+    }
+  }
+  double down0 = 0, up0 = 0;
+  for (std::size_t m = 0; m < fc.intervals(); ++m) {
+    INFO("interval " << m);
+    CHECK(fc.down(0, m) == (m < want_down.size() ? want_down[m] : 0.0));
+    CHECK(fc.up(0, m) == (m < want_up.size() ? want_up[m] : 0.0));
+    down0 += fc.down(0, m), up0 += fc.up(0, m);
+  }
+  CHECK(down0 == 4.0);   // the grains at 0.0125 ... 0.0875 start behind the section; none crosses twice
+  CHECK(up0 == want_up_total);
+  CHECK(up0 == 8.0);     // resting grains at 0.1125 ... 0.2875, passed by the section on its way to 0.3
+  CHECK(fc.total_net(1) == want_down1);  // the plane at rest counts as before
+  CHECK(fc.positions()[0] == Approx(0.3));
+  CHECK(fc.planes()[0] == 0.1);
+  CHECK_THROWS_AS(fc.move_planes(std::vector<double>{0.2}), lesdem::Error);
+  CHECK_THROWS_AS(fc.move_planes(std::vector<double>{0.2, NAN}), lesdem::Error);
+
+  // A counter saved with moved planes continues as the uninterrupted one.
+  PlaneFluxCounter a({0.1}, interval), b({0.1}, interval);
+  auto feed = [&](PlaneFluxCounter& k, int f) {
+    const double t = f * dt;
+    std::vector<double> pos;
+    for (auto id : ids) pos.insert(pos.end(), {x0(id) + (id >= 100 ? v * t : 0.0), 0.0, 0.0});
+    k.move_planes(std::vector<double>{0.1 + c * t});
+    k.update(t, ids, pos);
+  };
+  for (int f = 0; f < 50; ++f) feed(a, f), feed(b, f);
+  lesdem::io::CheckpointWriter w;
+  b.save(w, "s/");
+  const auto file = std::filesystem::temp_directory_path() / "lesdem_flux_moving.bin";
+  w.write(file);
+  PlaneFluxCounter back({0.1}, interval);
+  back.load(lesdem::io::CheckpointReader(file), "s/");
+  std::filesystem::remove(file);
+  for (int f = 50; f < frames; ++f) feed(a, f), feed(back, f);
+  for (std::size_t m = 0; m < a.intervals(); ++m) CHECK((back.down(0, m) == a.down(0, m) && back.up(0, m) == a.up(0, m)));
+  CHECK(back.intervals() == a.intervals());
+}
+
 TEST_CASE("kernel density of a Gaussian sample matches the normal density", "[analysis][stats]") {
   std::mt19937 rng(42);
   std::normal_distribution<double> nd(1.0, 0.5);

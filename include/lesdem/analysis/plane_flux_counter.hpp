@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Granular flux through cross sections: counts grains (and mass) crossing chosen x-planes
 // per time interval from successive snapshots matched by grain id, including grains
-// removed at the outlet. The paper's Fig. 13 uses 0.13 s intervals.
+// removed at the outlet; the planes may move between frames (cross sections that go with a
+// dune). The paper's Fig. 13 uses 0.13 s intervals.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -47,12 +48,27 @@ class PlaneFluxCounter {
   /// \param interval counting interval, s, > 0 (the paper: 0.13 s)
   /// \param t0 start of the first interval, s
   PlaneFluxCounter(std::vector<double> planes, double interval, double t0 = 0.0)
-      : planes_(std::move(planes)), interval_(interval), t0_(t0) {
+      : planes_(std::move(planes)), positions_(planes_), previous_(planes_), interval_(interval), t0_(t0) {
     require_positive("flux counting interval", interval);
     require_finite("flux counter t0", t0);
     if (planes_.empty()) throw Error("flux planes", "(none)", "at least one x position");
     for (double x : planes_) require_finite("flux plane x", x);
   }
+
+  /// Moves the planes to x (m, one per plane, in the order given) at the next frame. Between
+  /// two frames a plane goes linearly from its old place to its new one, as the grains do,
+  /// and a crossing is a change of side of the grain relative to the plane: these are the
+  /// grains crossing a cross section that goes with a dune (the paper's Fig. 13). Downstream
+  /// crossings are the grains that overtake the section; upstream ones include the grains at
+  /// rest that a section moving downstream passes over.
+  void move_planes(std::span<const double> x) {
+    if (x.size() != planes_.size())
+      throw Error("flux plane positions length", std::to_string(x.size()), "the plane count (" + std::to_string(planes_.size()) + ")");
+    for (double v : x) require_finite("flux plane x", v);
+    positions_.assign(x.begin(), x.end());
+  }
+  /// Where the planes are at the next frame, m (planes() until move_planes() is called).
+  const std::vector<double>& positions() const { return positions_; }
 
   /// Grains that vanish crossed every plane up to this outlet position (m; +inf, the
   /// default, = none); throws lesdem::Error for NaN or -inf.
@@ -104,6 +120,7 @@ class PlaneFluxCounter {
       }
     }
     std::swap(prev_, cur_);
+    previous_ = positions_;
     t_prev_ = t;
     has_frame_ = true;
     return events_;
@@ -116,7 +133,7 @@ class PlaneFluxCounter {
     return update(t, std::span<const Id>(ids), positions, masses);
   }
 
-  /// Plane x positions, m, in the order given.
+  /// Plane x positions given at construction, m, in the order given.
   const std::vector<double>& planes() const { return planes_; }
   /// Counting interval, s.
   double interval() const { return interval_; }
@@ -162,6 +179,8 @@ class PlaneFluxCounter {
   /// restored counter continues exactly as the uninterrupted one.
   void save(io::CheckpointWriter& w, const std::string& prefix) const {
     w.put(prefix + "planes", planes_);
+    w.put(prefix + "positions", positions_);
+    w.put(prefix + "previous_positions", previous_);
     w.put(prefix + "interval", interval_);
     w.put(prefix + "t0", t0_);
     w.put(prefix + "outlet", outlet_);
@@ -193,6 +212,11 @@ class PlaneFluxCounter {
         r.get_double(prefix + "t0") != t0_)
       throw Error("checkpoint flux counter '" + prefix + "' in " + r.path(), "other planes or interval",
                   "the planes, interval and t0 of the counter being restored");
+    positions_ = r.contains(prefix + "positions") ? r.get_vector<double>(prefix + "positions") : planes_;
+    previous_ = r.contains(prefix + "previous_positions") ? r.get_vector<double>(prefix + "previous_positions") : positions_;
+    if (positions_.size() != planes_.size() || previous_.size() != planes_.size())
+      throw Error("checkpoint flux counter '" + prefix + "' in " + r.path(), "plane positions of another count",
+                  "one position per plane");
     outlet_ = r.get_double(prefix + "outlet");
     period_ = r.contains(prefix + "period") ? r.get_double(prefix + "period") : 0.0;
     t_prev_ = r.get_double(prefix + "t_prev");
@@ -235,16 +259,22 @@ class PlaneFluxCounter {
   void crossings(const Grain& g, double x_new, std::ptrdiff_t index, double t) {
     const double x_old = g.x;
     if (period_ > 0.0) x_new = x_old + (x_new - x_old - period_ * std::round((x_new - x_old) / period_));
-    if (x_new == x_old) return;
     const int images = period_ > 0.0 ? 1 : 0;
     for (std::size_t p = 0; p < planes_.size(); ++p)
       for (int k = -images; k <= images; ++k) {
-        const double xp = planes_[p] + k * period_;
+        // How far the plane moved since the last frame (by the minimum image with a period,
+        // so a section that wraps at the period moves by its step, not by the period).
+        double moved = positions_[p] - previous_[p];
+        if (period_ > 0.0) moved -= period_ * std::round(moved / period_);
+        const double xp = positions_[p] + k * period_, xp_old = xp - moved;
+        // The grain's place relative to the plane before and now (half-open, as for a plane at rest).
+        const double side_old = x_old - xp_old, side_new = x_new - xp;
         int dir = 0;
-        if (x_old < xp && xp <= x_new) dir = +1;
-        else if (x_new < xp && xp <= x_old) dir = -1;
+        if (side_old < 0.0 && side_new >= 0.0) dir = +1;
+        else if (side_new < 0.0 && side_old >= 0.0) dir = -1;
         if (!dir) continue;
-        const double tc = t_prev_ + (xp - x_old) / (x_new - x_old) * (t - t_prev_);
+        const double f = xp_old == xp ? (xp - x_old) / (x_new - x_old) : side_old / (side_old - side_new);
+        const double tc = t_prev_ + f * (t - t_prev_);
         const double fm = std::floor((tc - t0_) / interval_);
         if (fm < 0.0) continue;  // before the first interval
         const auto m = static_cast<std::size_t>(fm);
@@ -259,7 +289,7 @@ class PlaneFluxCounter {
       }
   }
 
-  std::vector<double> planes_;
+  std::vector<double> planes_, positions_, previous_;  // as constructed; at the next frame; at the last one
   double interval_, t0_;
   double outlet_ = std::numeric_limits<double>::infinity();
   double period_ = 0.0;  // x period, m (0: bounded)
