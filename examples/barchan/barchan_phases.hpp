@@ -67,12 +67,17 @@ inline SpinupOptions spinup_options(const Params& p, const std::filesystem::path
 }
 
 /// Mean grains per counting interval through each cross section over the intervals that
-/// start at or after `from` (s; all when none does): downstream only, or net.
-inline std::vector<double> section_means(const analysis::PlaneFluxCounter& c, double from, bool net) {
+/// start at or after `from` (s), or when none does after `otherwise`: downstream only, or net.
+inline std::vector<double> section_means(const analysis::PlaneFluxCounter& c, double from, double otherwise, bool net) {
   std::vector<double> mean(c.planes().size(), 0.0);
   std::size_t n = 0, m0 = 0;
-  while (m0 < c.intervals() && c.interval_start(m0) < from) ++m0;
-  if (m0 == c.intervals()) m0 = 0;
+  auto first_from = [&](double t) {
+    std::size_t m = 0;
+    while (m < c.intervals() && c.interval_start(m) < t) ++m;
+    return m;
+  };
+  m0 = first_from(from);
+  if (m0 == c.intervals()) m0 = first_from(otherwise);
   for (std::size_t m = m0; m < c.intervals(); ++m, ++n)
     for (std::size_t q = 0; q < mean.size(); ++q) mean[q] += net ? c.net(q, m) : c.down(q, m);
   for (double& v : mean) v = n ? v / static_cast<double>(n) : 0.0;
@@ -233,7 +238,7 @@ Outcome analyse_dune_run(DuneStudy& study, const Grains& grains, const InitialPi
   o.horns = analyse_horn_grains(study.tracker, study.tracks, pile.ids, pile.xyz, so.bed, study.dune,
                                 HornOptions{.grain_radius = 0.5 * p.d, .pile_radius = p.pile_radius, .drag_length = l_drag,
                                             .lz = p.lz, .lx = p.recirculate ? p.lx : 0.0}, out);
-  study.section_flux.table().write(out / "section_flux.csv");
+  study.section_flux.table(study.sections_from).write(out / "section_flux.csv");
   if (write_series) {
     write_plane_force_pdfs(study.plane_fx, study.plane_fz, out);
     write_plane_force_pdfs(study.section_fx, study.section_fz, out, "section_force_pdf");
@@ -242,9 +247,11 @@ Outcome analyse_dune_run(DuneStudy& study, const Grains& grains, const InitialPi
   o.pile = pile.geometry, o.planes = so.planes;
   for (std::size_t q = 0; q < so.planes.size(); ++q) o.plane_net.push_back(study.flux.total_net(q));
   o.sections = study.section_fractions;
-  o.section_from = std::isfinite(o.tc) ? 1.5 * o.tc : 0.0;  // the paper: a transient up to ~1.5 t_c, then roughly constant
-  o.section_down = section_means(study.section_flux, o.section_from, false);
-  o.section_net = section_means(study.section_flux, o.section_from, true);
+  // The paper: a transient up to ~1.5 t_c, then roughly constant.
+  o.section_from = std::max(study.sections_from, std::isfinite(o.tc) ? 1.5 * o.tc : 0.0);
+  o.section_down = section_means(study.section_flux, o.section_from, study.sections_from, false);
+  o.section_net = section_means(study.section_flux, o.section_from, study.sections_from, true);
+  if (o.section_from >= study.section_flux.interval_start(study.section_flux.intervals())) o.section_from = study.sections_from;
   return o;
 }
 

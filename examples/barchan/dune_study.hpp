@@ -59,6 +59,7 @@ struct DuneStudy {
   /// Grains crossing the cross sections that go with the dune, and the forces of those that
   /// overtake them (downstream), N.
   analysis::PlaneFluxCounter section_flux;
+  double sections_from = 0.0;  ///< s: when the sections started counting (a resume of a state without them: then)
   std::vector<double> section_fractions;
   std::vector<std::vector<double>> section_fx, section_fz;
 
@@ -130,6 +131,7 @@ struct DuneStudy {
     tracker.save(w, "tracker");
     flux.save(w, "flux");
     section_flux.save(w, "sections");
+    w.put("run/sections_from", sections_from);
     tracks.save(w, "tracks");
     w.put("run/tracked_id", tracked_id);
   }
@@ -137,11 +139,16 @@ struct DuneStudy {
   void load(const io::CheckpointReader& r) {
     tracker.load(r, "tracker");
     flux.load(r, "flux");
-    if (r.contains("sectionsplanes")) section_flux.load(r, "sections");  // a state from before the sections: they start here
     tracks.load(r, "tracks");
     tracked_id = r.get_uint64("run/tracked_id");
     fit_sections();
-    if (!r.contains("sectionsplanes") && !tracker.samples().empty()) section_flux.move_planes(section_positions(tracker.samples().back().t));
+    if (r.contains("sectionsplanes")) {
+      section_flux.load(r, "sections");
+      sections_from = r.contains("run/sections_from") ? r.get_double("run/sections_from") : 0.0;
+    } else if (!tracker.samples().empty()) {  // a state from before the sections: they count from here
+      sections_from = tracker.samples().back().t;
+      section_flux.move_planes(section_positions(sections_from));
+    }
   }
 
  private:
@@ -165,12 +172,14 @@ struct DuneStudy {
                                std::span<const double>(pa.template data<dem::field::Mass>(), n));
   }
 
-  // The stoss toe and the crest of the last (up to) 8 frames with a dune, each fitted by a
-  // straight line in t; with one such frame, its places at rest; with none, unchanged.
+  // The stoss toe and the crest of the last (up to) 20 frames with a dune, each fitted by a
+  // straight line in t (the crest of a small dune jumps by millimetres from frame to frame;
+  // 20 of the paper presets' 0.05 s frames are 0.13 t_c); with one such frame, its places at
+  // rest; with none, unchanged.
   void fit_sections() {
     const auto& smp = tracker.samples();
     std::vector<double> t, xs, xc;
-    for (std::size_t q = smp.size(); q-- > 0 && t.size() < 8;)
+    for (std::size_t q = smp.size(); q-- > 0 && t.size() < 20;)
       if (smp[q].found) t.push_back(smp[q].t), xs.push_back(smp[q].x_stoss), xc.push_back(smp[q].x_crest);
     if (t.empty()) return;
     fit_t_ = t.front();

@@ -512,34 +512,40 @@ TEST_CASE("plane flux counter with an x period counts recirculating grains downs
 
 TEST_CASE("plane flux counter with moving planes counts crossings of the moving sections", "[analysis][flux]") {
   // Plane 0 moves at c = 0.02 per unit time from x = 0.1, plane 1 stays at 0.5. Grains 0..39
-  // rest at x = 0.0125 + 0.025 n; grains 100..139 move at v = 0.11 from the same places.
-  // Both the planes and the grains move linearly, so every crossing is exact: a moving grain
-  // overtakes plane 0 once, at t = (0.1 - x0) / (v - c) where x0 < 0.1, and a resting grain
-  // is passed once by it (an upstream crossing), never counted downstream.
+  // rest at x = 0.0125 + 0.025 n; grains 100..139 move at v = 0.11 from the same places;
+  // grains 200..209 creep at 0.005 (slower than plane 0, which catches them up); grain 300
+  // moves upstream at -0.05 from 0.46. Both the planes and the grains move linearly, so
+  // every crossing is exact: a moving grain overtakes plane 0 once, at
+  // t = (0.1 - x0) / (v - c) where x0 < 0.1; the resting and creeping grains that plane 0
+  // passes over are not counted; grain 300 crosses plane 0 upstream once.
   const double c = 0.02, v = 0.11, dt = 0.1, interval = 1.0;
   const int frames = 101;  // t = 0 ... 10: plane 0 goes from 0.1 to 0.3
   PlaneFluxCounter fc({0.1, 0.5}, interval);
   std::vector<std::uint64_t> ids;
   for (std::uint64_t n = 0; n < 40; ++n) ids.push_back(n), ids.push_back(100 + n);
-  auto x0 = [](std::uint64_t id) { return 0.0125 + 0.025 * static_cast<double>(id % 100); };
+  for (std::uint64_t n = 0; n < 10; ++n) ids.push_back(200 + n);
+  ids.push_back(300);
+  auto x0 = [](std::uint64_t id) { return id == 300 ? 0.46 : 0.0125 + 0.025 * static_cast<double>(id % 100); };
+  auto speed = [&](std::uint64_t id) { return id == 300 ? -0.05 : id >= 200 ? 0.005 : id >= 100 ? v : 0.0; };
   std::vector<double> want_down(11, 0.0), want_up(11, 0.0);
   double want_down1 = 0, want_up_total = 0;
   for (std::uint64_t n = 0; n < 40; ++n) {
-    const double x = x0(n), t_moving = (0.1 - x) / (v - c), t_rest = (x - 0.1) / c;
+    const double x = x0(n), t_moving = (0.1 - x) / (v - c);
     if (x < 0.1 && t_moving > 0 && t_moving <= 10) want_down[static_cast<std::size_t>(std::floor(t_moving / interval))] += 1;
-    if (x >= 0.1 && t_rest > 0 && t_rest <= 10) want_up[static_cast<std::size_t>(std::floor(t_rest / interval))] += 1, want_up_total += 1;
     if (x < 0.5 && x + v * 10 >= 0.5) want_down1 += 1;
   }
+  // Grain 300 meets plane 0 where 0.46 - 0.05 t = 0.1 + 0.02 t: t = 5.14 (upstream of plane 1, it never meets that).
+  want_up[5] = 1, want_up_total = 1;
   for (int f = 0; f < frames; ++f) {
     const double t = f * dt;
     std::vector<double> pos;
-    for (auto id : ids) pos.insert(pos.end(), {x0(id) + (id >= 100 ? v * t : 0.0), 0.0, 0.0});
+    for (auto id : ids) pos.insert(pos.end(), {x0(id) + speed(id) * t, 0.0, 0.0});
     const std::vector<double> planes{0.1 + c * t, 0.5};
     fc.move_planes(planes);
     for (const auto& e : fc.update(t, ids, pos)) {
       INFO("grain " << e.id << " plane " << e.plane << " t " << e.t);
-      if (e.direction > 0) CHECK(e.id >= 100);  // resting grains never count downstream
-      if (e.plane == 1) CHECK(e.direction > 0);
+      if (e.direction > 0) CHECK((e.id >= 100 && e.id < 140));  // neither resting nor creeping grains
+      if (e.direction < 0) CHECK(e.id == 300);
     }
   }
   double down0 = 0, up0 = 0;
@@ -551,8 +557,18 @@ TEST_CASE("plane flux counter with moving planes counts crossings of the moving 
   }
   CHECK(down0 == 4.0);   // the grains at 0.0125 ... 0.0875 start behind the section; none crosses twice
   CHECK(up0 == want_up_total);
-  CHECK(up0 == 8.0);     // resting grains at 0.1125 ... 0.2875, passed by the section on its way to 0.3
   CHECK(fc.total_net(1) == want_down1);  // the plane at rest counts as before
+
+  // A section that jumps back and forth over resting grains counts none of them.
+  PlaneFluxCounter jitter({0.2}, interval);
+  for (int f = 0; f < 40; ++f) {
+    std::vector<double> pos;
+    for (std::uint64_t n = 0; n < 40; ++n) pos.insert(pos.end(), {x0(n), 0.0, 0.0});
+    jitter.move_planes(std::vector<double>{f % 2 ? 0.35 : 0.05});
+    std::vector<std::uint64_t> resting;
+    for (std::uint64_t n = 0; n < 40; ++n) resting.push_back(n);
+    CHECK(jitter.update(f * dt, resting, pos).empty());
+  }
   CHECK(fc.positions()[0] == Approx(0.3));
   CHECK(fc.planes()[0] == 0.1);
   CHECK_THROWS_AS(fc.move_planes(std::vector<double>{0.2}), lesdem::Error);
@@ -563,7 +579,7 @@ TEST_CASE("plane flux counter with moving planes counts crossings of the moving 
   auto feed = [&](PlaneFluxCounter& k, int f) {
     const double t = f * dt;
     std::vector<double> pos;
-    for (auto id : ids) pos.insert(pos.end(), {x0(id) + (id >= 100 ? v * t : 0.0), 0.0, 0.0});
+    for (auto id : ids) pos.insert(pos.end(), {x0(id) + speed(id) * t, 0.0, 0.0});
     k.move_planes(std::vector<double>{0.1 + c * t});
     k.update(t, ids, pos);
   };

@@ -55,12 +55,14 @@ class PlaneFluxCounter {
     for (double x : planes_) require_finite("flux plane x", x);
   }
 
-  /// Moves the planes to x (m, one per plane, in the order given) at the next frame. Between
-  /// two frames a plane goes linearly from its old place to its new one, as the grains do,
-  /// and a crossing is a change of side of the grain relative to the plane: these are the
-  /// grains crossing a cross section that goes with a dune (the paper's Fig. 13). Downstream
-  /// crossings are the grains that overtake the section; upstream ones include the grains at
-  /// rest that a section moving downstream passes over.
+  /// Moves the planes to x (m, one per plane, in the order given) at the next frame: cross
+  /// sections that go with a dune (the paper's Fig. 13). Between two frames a plane goes
+  /// linearly from its old place to its new one, as the grains do, and a grain crosses it
+  /// where it changes side of it *by its own motion*: downstream when it overtakes the
+  /// plane moving downstream, upstream when it crosses it moving upstream. Grains at rest
+  /// that a plane passes over, and grains moving more slowly than a plane that catches them
+  /// up, are not counted, so a section that jitters with the measured dune counts only the
+  /// moving grains it meets. For planes at rest this is the plain count.
   void move_planes(std::span<const double> x) {
     if (x.size() != planes_.size())
       throw Error("flux plane positions length", std::to_string(x.size()), "the plane count (" + std::to_string(planes_.size()) + ")");
@@ -156,13 +158,15 @@ class PlaneFluxCounter {
     return s;
   }
 
-  /// Table: t_start, t_end, then per plane p: down_p, up_p, net_p, mass_p (kg).
-  io::CsvTable table() const {
+  /// Table: t_start, t_end, then per plane p: down_p, up_p, net_p, mass_p (kg); the intervals
+  /// that start at or after `from` (s; default all).
+  io::CsvTable table(double from = -std::numeric_limits<double>::infinity()) const {
     std::vector<std::string> cols{"t_start", "t_end"};
     for (std::size_t p = 0; p < planes_.size(); ++p)
       for (const char* c : {"down_", "up_", "net_", "mass_"}) cols.push_back(c + std::to_string(p));
     io::CsvTable tab(cols);
     for (std::size_t m = 0; m < intervals(); ++m) {
+      if (interval_start(m) < from) continue;
       std::vector<double> row{interval_start(m), interval_start(m + 1)};
       for (std::size_t p = 0; p < planes_.size(); ++p) {
         row.push_back(down(p, m));
@@ -267,11 +271,13 @@ class PlaneFluxCounter {
         double moved = positions_[p] - previous_[p];
         if (period_ > 0.0) moved -= period_ * std::round(moved / period_);
         const double xp = positions_[p] + k * period_, xp_old = xp - moved;
-        // The grain's place relative to the plane before and now (half-open, as for a plane at rest).
+        // The grain's place relative to the plane before and now (half-open, as for a plane at
+        // rest), and the grain's own step in the direction of the change (for a plane at rest
+        // a change of side implies it).
         const double side_old = x_old - xp_old, side_new = x_new - xp;
         int dir = 0;
-        if (side_old < 0.0 && side_new >= 0.0) dir = +1;
-        else if (side_new < 0.0 && side_old >= 0.0) dir = -1;
+        if (side_old < 0.0 && side_new >= 0.0 && x_new > x_old) dir = +1;
+        else if (side_new < 0.0 && side_old >= 0.0 && x_new < x_old) dir = -1;
         if (!dir) continue;
         const double f = xp_old == xp ? (xp - x_old) / (x_new - x_old) : side_old / (side_old - side_new);
         const double tc = t_prev_ + f * (t - t_prev_);

@@ -25,7 +25,8 @@ namespace detail {
 template <class F>
 struct Column {
   using value_type = typename F::value_type;
-  std::vector<value_type> data;  // components * n values
+  std::vector<value_type> data;   // components * n values
+  std::vector<value_type> spare;  // permute()'s target, swapped with data: a re-sort allocates nothing once grown
 };
 template <class T, class... Ts>
 inline constexpr bool one_of = (std::is_same_v<T, Ts> || ...);
@@ -198,12 +199,14 @@ class Particles {
 
   template <class F>
   void permute_column(std::span<const std::size_t> new_to_old) {
-    auto& v = std::get<detail::Column<F>>(cols_).data;
+    auto& col = std::get<detail::Column<F>>(cols_);
     constexpr std::size_t c = F::components;
-    std::vector<typename F::value_type> out(new_to_old.size() * c);
+    col.spare.resize(new_to_old.size() * c);
+    const auto* v = col.data.data();
+    auto* out = col.spare.data();
     for (std::size_t k = 0; k < new_to_old.size(); ++k)
       for (std::size_t d = 0; d < c; ++d) out[k * c + d] = v[new_to_old[k] * c + d];
-    v.swap(out);
+    col.data.swap(col.spare);
   }
 
   std::tuple<detail::Column<Fields>...> cols_;

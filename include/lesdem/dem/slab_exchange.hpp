@@ -153,21 +153,27 @@ std::size_t unpack_grains(Particles<Fields...>& p, std::span<const double> in, s
   }
   return count;
 }
-// Sends `down` to the previous slab and `up` to the next, receives what they send here:
-// counts first (the payload sizes), then the payloads. Returns (from previous, from next).
+// Sends `down` to the previous slab and `up` to the next, receives what they send here into
+// prev_in and next_in (resized; their storage kept from call to call): counts first (the
+// payload sizes), then the payloads.
 template <class Comm>
-std::pair<std::vector<double>, std::vector<double>> swap_with_neighbours(const GrainSlab& s, const Comm& comm,
-                                                                         const std::vector<double>& down,
-                                                                         const std::vector<double>& up, int tag) {
+void swap_with_neighbours(const GrainSlab& s, const Comm& comm, const std::vector<double>& down, const std::vector<double>& up,
+                          std::vector<double>& prev_in, std::vector<double>& next_in, int tag) {
   double n_down = static_cast<double>(down.size()), n_up = static_cast<double>(up.size()), from_next = 0, from_prev = 0;
   comm.sendrecv(std::span<const double>(&n_down, 1), s.prev(), std::span<double>(&from_next, 1), s.next(), tag);
   comm.sendrecv(std::span<const double>(&n_up, 1), s.next(), std::span<double>(&from_prev, 1), s.prev(), tag + 1);
-  std::vector<double> prev_in(static_cast<std::size_t>(from_prev)), next_in(static_cast<std::size_t>(from_next));
+  prev_in.resize(static_cast<std::size_t>(from_prev)), next_in.resize(static_cast<std::size_t>(from_next));
   comm.sendrecv(std::span<const double>(down), s.prev(), std::span<double>(next_in), s.next(), tag + 2);
   comm.sendrecv(std::span<const double>(up), s.next(), std::span<double>(prev_in), s.prev(), tag + 3);
-  return {std::move(prev_in), std::move(next_in)};
 }
 }  // namespace detail
+
+/// migrate's send, receive and reorder buffers: kept by a caller that migrates repeatedly (a
+/// System at every neighbour rebuild), so a migration allocates nothing once they have grown.
+struct MigrationBuffers {
+  std::vector<double> down, up, from_prev, from_next, kept_rows;
+  std::vector<std::size_t> kept;
+};
 
 /// Moves every grain whose centre left this rank's slab to the slab it entered. Centres are
 /// wrapped into [0, lz) first. Afterwards the store holds the grains it kept, in their order,
@@ -177,7 +183,7 @@ std::pair<std::vector<double>, std::vector<double>> swap_with_neighbours(const G
 /// rebuild, when no grain has moved more than half the skin) or a rank that holds no slab
 /// holds grains.
 template <class Comm, class... Fields>
-MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& comm, GrainRows rows = {}) {
+MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& comm, GrainRows rows, MigrationBuffers& buf) {
   static_assert(parallel::Communicator<Comm>, "lesdem::dem::migrate(grains, slab, comm): Comm must model parallel::Communicator");
   MigrationCount count;
   // A fault found on one rank stops every rank (the others would wait in the exchange).
@@ -199,9 +205,9 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
   for (std::size_t i = 0; i < p.size(); ++i) x[3 * i + 2] = wrapped_z(x[3 * i + 2], s.lz);
   if (s.holders == 1) return stop_if_any(), count;
   const GrainSlab below = s.of(s.prev()), above = s.of(s.next());
-  std::vector<double> down, up;
-  std::vector<std::size_t> kept;
-  kept.reserve(p.size());
+  std::vector<double>&down = buf.down, &up = buf.up;
+  std::vector<std::size_t>& kept = buf.kept;
+  down.clear(), up.clear(), kept.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double z = x[3 * i + 2];
     const int side = side_of(s, z);  // which face a grain crossed: its periodic offset from here
@@ -224,11 +230,12 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
     ++(to_prev ? count.sent_down : count.sent_up);
   }
   stop_if_any();
-  auto [from_prev, from_next] = detail::swap_with_neighbours(s, comm, down, up, 100);
+  std::vector<double>&from_prev = buf.from_prev, &from_next = buf.from_next;
+  detail::swap_with_neighbours(s, comm, down, up, from_prev, from_next, 100);
   p.permute(kept);
   if (rows.values) {
-    std::vector<double> kept_rows;
-    kept_rows.reserve(rows.width * kept.size());
+    std::vector<double>& kept_rows = buf.kept_rows;
+    kept_rows.clear();
     for (std::size_t i : kept)
       kept_rows.insert(kept_rows.end(), rows.values->begin() + static_cast<std::ptrdiff_t>(rows.width * i),
                        rows.values->begin() + static_cast<std::ptrdiff_t>(rows.width * (i + 1)));
@@ -237,6 +244,13 @@ MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& 
   count.received = detail::unpack_grains(p, from_prev, rows.values, rows.width);
   count.received += detail::unpack_grains(p, from_next, rows.values, rows.width);
   return count;
+}
+
+/// migrate with buffers of its own (one migration; a caller that repeats keeps MigrationBuffers).
+template <class Comm, class... Fields>
+MigrationCount migrate(Particles<Fields...>& p, const GrainSlab& s, const Comm& comm, GrainRows rows = {}) {
+  MigrationBuffers buf;
+  return migrate(p, s, comm, rows, buf);
 }
 
 /// Which grains a rank sends as ghosts to each neighbouring slab, with the z shift across the
@@ -252,6 +266,8 @@ struct GhostPlan {
   std::size_t ghosts() const { return from_prev + from_next; }  ///< ghosts received
   /// update_ghosts' buffers, kept from step to step (no allocation once grown).
   std::vector<double> send_down = {}, send_up = {}, recv_prev = {}, recv_next = {};
+  /// No ghosts sent or received (the ghosts dropped); the buffers keep their storage.
+  void forget() { down.clear(), up.clear(), from_prev = from_next = 0, shift_down = shift_up = 0.0; }
 };
 
 /// Fills `ghosts` (cleared first) with copies of the neighbouring slabs' grains whose centres
@@ -261,10 +277,11 @@ struct GhostPlan {
 /// z_hi up). Returns the plan update_ghosts follows. Collective over the ranks of comm. One
 /// holder: no ghosts (the neighbour list's periodic images pair a grain with itself across
 /// the wrap). Throws lesdem::Error when a slab is thinner than `width` (ghosts would come
-/// from beyond the neighbours).
+/// from beyond the neighbours). Refills `plan` in place: its buffers keep their storage, so a
+/// caller that keeps the plan allocates nothing once they have grown.
 template <class Comm, class... Fields>
-GhostPlan exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, double width, const Comm& comm,
-                          Particles<Fields...>& ghosts) {
+void exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, double width, const Comm& comm,
+                     Particles<Fields...>& ghosts, GhostPlan& plan) {
   static_assert(parallel::Communicator<Comm>, "lesdem::dem::exchange_ghosts(...): Comm must model parallel::Communicator");
   // Checked alike on every rank (the same decomposition): none is left waiting.
   if (!(width >= 0.0) || !std::isfinite(width)) throw Error("dem::exchange_ghosts width", std::to_string(width), ">= 0, finite (m)");
@@ -276,21 +293,31 @@ GhostPlan exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, dou
   }
   if (&ghosts == &p) throw Error("dem::exchange_ghosts ghosts", "the grains themselves", "a store of its own");
   ghosts.truncate(0);
-  GhostPlan plan;
-  if (!s.holds() || s.holders == 1) return plan;
+  plan.forget();
+  if (!s.holds() || s.holders == 1) return;
   const double* x = p.template data<field::Position>();
   // Sent down: the grains near the lower face (the previous slab's upper ghosts), shifted up
   // by lz when the previous slab is the last one (the wrap); sent up likewise.
   plan.shift_down = s.rank == 0 ? s.lz : 0.0, plan.shift_up = s.rank == s.holders - 1 ? -s.lz : 0.0;
-  std::vector<double> down, up;
+  // Whole grains pass through update_ghosts' buffers (only their sizes differ).
+  std::vector<double>&down = plan.send_down, &up = plan.send_up;
+  down.clear(), up.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double z = x[3 * i + 2];
     if (z < s.z_lo + width) detail::pack_grain(p, i, down, plan.shift_down), plan.down.push_back(i);
     if (z >= s.z_hi - width) detail::pack_grain(p, i, up, plan.shift_up), plan.up.push_back(i);
   }
-  auto [from_prev, from_next] = detail::swap_with_neighbours(s, comm, down, up, 200);
-  plan.from_prev = detail::unpack_grains(ghosts, from_prev);
-  plan.from_next = detail::unpack_grains(ghosts, from_next);
+  detail::swap_with_neighbours(s, comm, down, up, plan.recv_prev, plan.recv_next, 200);
+  plan.from_prev = detail::unpack_grains(ghosts, plan.recv_prev);
+  plan.from_next = detail::unpack_grains(ghosts, plan.recv_next);
+}
+
+/// exchange_ghosts into a new plan.
+template <class Comm, class... Fields>
+GhostPlan exchange_ghosts(const Particles<Fields...>& p, const GrainSlab& s, double width, const Comm& comm,
+                          Particles<Fields...>& ghosts) {
+  GhostPlan plan;
+  exchange_ghosts(p, s, width, comm, ghosts, plan);
   return plan;
 }
 

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <map>
+#include <algorithm>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -67,34 +67,50 @@ void pack_leaving_histories(const NeighborList& list, const History* hist, const
     }
 }
 
-/// The histories that came with arriving grains, by the pair of global ids.
+/// The histories that came with arriving grains, by the pair of global ids. Kept by its user
+/// from one rebuild to the next (clear(), add(), ready()), it allocates nothing once grown.
 template <class History>
 class ArrivedHistories {
  public:
+  /// Forgets every entry (the storage is kept).
+  void clear() { by_pair_.clear(); }
   /// Adds the entries of a buffer written by pack_leaving_histories.
   void add(const std::vector<double>& in) {
     detail::check_history_layout<History>();
     constexpr std::size_t each = 2 + detail::history_doubles<History>;
     if (in.size() % each != 0) throw Error("dem: contact histories received", std::to_string(in.size()) + " values", "a multiple of " + std::to_string(each));
     for (std::size_t q = 0; q < in.size(); q += each) {
-      std::uint64_t gi = 0, gj = 0;
-      std::memcpy(&gi, &in[q], sizeof(double));
-      std::memcpy(&gj, &in[q + 1], sizeof(double));
-      History h;
-      std::memcpy(static_cast<void*>(&h), &in[q + 2], sizeof(History));
-      by_pair_.emplace(std::make_pair(gi, gj), h);
+      Entry e;
+      std::memcpy(&e.gi, &in[q], sizeof(double));
+      std::memcpy(&e.gj, &in[q + 1], sizeof(double));
+      std::memcpy(static_cast<void*>(&e.h), &in[q + 2], sizeof(History));
+      by_pair_.push_back(e);
     }
   }
+  /// Orders what was added for find() (a pair sent twice, from both sides, carries the same history).
+  void ready() {
+    std::sort(by_pair_.begin(), by_pair_.end(), [](const Entry& a, const Entry& b) { return a.gi != b.gi ? a.gi < b.gi : a.gj < b.gj; });
+  }
   bool empty() const { return by_pair_.empty(); }  ///< nothing arrived
-  /// The history of the pair (gi, gj) as seen from gi, if it arrived.
+  /// The history of the pair (gi, gj) as seen from gi, if it arrived (after ready()).
   bool find(std::uint64_t gi, std::uint64_t gj, History& out) const {
-    if (const auto it = by_pair_.find({gi, gj}); it != by_pair_.end()) return out = it->second, true;
-    if (const auto it = by_pair_.find({gj, gi}); it != by_pair_.end()) return out = it->second.flipped(), true;
+    if (const Entry* e = at(gi, gj)) return out = e->h, true;
+    if (const Entry* e = at(gj, gi)) return out = e->h.flipped(), true;
     return false;
   }
 
  private:
-  std::map<std::pair<std::uint64_t, std::uint64_t>, History> by_pair_;
+  struct Entry {
+    std::uint64_t gi = 0, gj = 0;
+    History h{};
+  };
+  const Entry* at(std::uint64_t gi, std::uint64_t gj) const {
+    const auto it = std::lower_bound(by_pair_.begin(), by_pair_.end(), std::make_pair(gi, gj), [](const Entry& e, const std::pair<std::uint64_t, std::uint64_t>& k) {
+      return e.gi != k.first ? e.gi < k.first : e.gj < k.second;
+    });
+    return it != by_pair_.end() && it->gi == gi && it->gj == gj ? &*it : nullptr;
+  }
+  std::vector<Entry> by_pair_;
 };
 
 }  // namespace lesdem::dem

@@ -609,7 +609,7 @@ class System {
   void drop_ghosts() {
     if (!split_) return;
     p_.truncate(n_own_);
-    ghost_plan_ = {};
+    ghost_plan_.forget();
   }
 
   /// A rebuild over z slabs: the grains migrate (with their wall histories and the histories
@@ -621,7 +621,9 @@ class System {
     const std::size_t nw = cfg_.walls.size();
     // Where the grains stood before the step: the order at this call, or before end_of_step's
     // permutation (new_to_old), by global id.
-    std::unordered_map<std::uint64_t, std::size_t> before;
+    SlabScratch& sc = slab_scratch_;
+    auto& before = sc.before;
+    before.clear();
     before.reserve(n_own_);
     for (std::size_t i = 0; i < n_own_; ++i) before.emplace(p_.template get<field::GlobalId>(i), new_to_old ? (*new_to_old)[i] : i);
     drop_ghosts();
@@ -640,35 +642,40 @@ class System {
       for (std::size_t i = 0; i < n_own_; ++i) x[3 * i + 2] = wrapped_z(x[3 * i + 2], slab_.lz);
     }
     // The leaving grains' contact histories, to the slab each enters.
-    std::vector<double> hist_down, hist_up;
+    std::vector<double>&hist_down = sc.hist_down, &hist_up = sc.hist_up;
+    hist_down.clear(), hist_up.clear();
     if constexpr (has_history) if (!defer_migration_) {
-      std::unordered_map<std::uint64_t, int> leaving;
+      auto& leaving = sc.leaving;
+      leaving.clear();
       for (std::size_t i = 0; i < n_own_; ++i)
         if (const int side = side_of(slab_, x[3 * i + 2]); side != 0) leaving.emplace(p_.template get<field::GlobalId>(i), side);
       if (!leaving.empty() && list_.size() == list_gids_.size())
         pack_leaving_histories(list_, hist_.data(), list_gids_, leaving, hist_down, hist_up);
     }
     // Wall histories travel with their grains, as doubles.
-    std::vector<double> wall_rows;
+    std::vector<double>& wall_rows = sc.wall_rows;
+    wall_rows.clear();
     constexpr std::size_t hd = has_history ? sizeof(history_type) / sizeof(double) : 0;
     if constexpr (has_history) {
       detail::check_history_layout<history_type>();
       wall_rows.resize(wall_hist_.size() * hd);
       if (!wall_rows.empty()) std::memcpy(wall_rows.data(), static_cast<const void*>(wall_hist_.data()), wall_rows.size() * sizeof(double));
     }
-    if (!defer_migration_) migrate(p_, slab_, comm_, GrainRows{has_history ? &wall_rows : nullptr, nw * hd});
+    if (!defer_migration_) migrate(p_, slab_, comm_, GrainRows{has_history ? &wall_rows : nullptr, nw * hd}, sc.migration);
     n_own_ = p_.size();
     if constexpr (has_history) {
       wall_hist_.resize(n_own_ * nw);
       if (!wall_rows.empty()) std::memcpy(static_cast<void*>(wall_hist_.data()), wall_rows.data(), wall_rows.size() * sizeof(double));
     }
-    [[maybe_unused]] ArrivedHistories<history_type> arrived;
+    [[maybe_unused]] ArrivedHistories<history_type>& arrived = sc.arrived;
+    arrived.clear();
     if constexpr (has_history) if (!defer_migration_) {
-      auto [from_prev, from_next] = detail::swap_with_neighbours(slab_, comm_, hist_down, hist_up, 400);
-      arrived.add(from_prev);
-      arrived.add(from_next);
+      detail::swap_with_neighbours(slab_, comm_, hist_down, hist_up, sc.hist_prev, sc.hist_next, 400);
+      arrived.add(sc.hist_prev);
+      arrived.add(sc.hist_next);
+      arrived.ready();
     }
-    ghost_plan_ = exchange_ghosts(p_, slab_, 2.0 * rmax + skin_ + excursion, comm_, ghost_scratch_);
+    exchange_ghosts(p_, slab_, 2.0 * rmax + skin_ + excursion, comm_, ghost_scratch_, ghost_plan_);
     p_.append(ghost_scratch_);
     const std::size_t n = p_.size();
     x = p_.template data<field::Position>();
@@ -676,13 +683,15 @@ class System {
     const std::size_t old_owned = list_owned_;
     OldContacts<history_type>& old = old_contacts_;
     old.offsets.clear(), old.neighbors.clear(), old.history.clear();
-    std::vector<std::size_t> to_old(n, OldIndex::none);
+    std::vector<std::size_t>& to_old = sc.to_old;
+    to_old.assign(n, OldIndex::none);
     if constexpr (has_history) {
       if (list_.size() > 0 && list_.size() == list_gids_.size()) {
         old.offsets.assign(list_.offsets(), list_.offsets() + list_.size() + 1);
         old.neighbors.assign(list_.neighbors(), list_.neighbors() + list_.num_pairs());
         old.history.swap(hist_);
-        std::unordered_map<std::uint64_t, std::size_t> old_index;
+        auto& old_index = sc.old_index;
+        old_index.clear();
         old_index.reserve(list_gids_.size());
         for (std::size_t i = 0; i < list_gids_.size(); ++i) old_index.emplace(list_gids_[i], i);
         for (std::size_t i = 0; i < n; ++i)
@@ -721,11 +730,12 @@ class System {
     // grain's index before the step (composed with an earlier rebuild of the same step), or
     // none for a grain that arrived. A deferred rebuild keeps the order.
     if (!defer_migration_ || new_to_old) {
-      std::vector<std::size_t> perm(n_own_, OldIndex::none);
+      std::vector<std::size_t>& perm = sc.perm;
+      perm.assign(n_own_, OldIndex::none);
       for (std::size_t i = 0; i < n_own_; ++i)
         if (const auto it = before.find(p_.template get<field::GlobalId>(i)); it != before.end())
           perm[i] = reordered_ ? (it->second == OldIndex::none ? OldIndex::none : perm_[it->second]) : it->second;
-      perm_ = std::move(perm);
+      perm_.swap(perm);
       reordered_ = true;
     }
     list_valid_ = true;
@@ -748,7 +758,7 @@ class System {
       last_sort_ = steps_;
     }
     p_.permute(new_to_old);  // the ghosts dropped too
-    if (split_) n_own_ = p_.size(), ghost_plan_ = {};
+    if (split_) n_own_ = p_.size(), ghost_plan_.forget();
     if constexpr (has_history) permute_wall_histories(wall_hist_, new_to_old, cfg_.walls.size());
     x_ref_.resize(3 * p_.size());
     sleep_.permute(new_to_old);
@@ -780,6 +790,18 @@ class System {
   std::size_t n_own_ = 0;                 // grains owned (split): [0, n_own_) of p_, ghosts after
   GhostPlan ghost_plan_;
   particles_type ghost_scratch_;
+  // The rebuild over slabs' working storage, kept from one rebuild to the next: the buffers
+  // allocate nothing once grown, the hash maps keep their buckets (their nodes are still
+  // allocated per entry: sorted vectors in their place made the rebuilds no faster).
+  struct SlabScratch {
+    std::unordered_map<std::uint64_t, std::size_t> before, old_index;  // global id -> index
+    std::unordered_map<std::uint64_t, int> leaving;                    // global id -> side
+    std::vector<double> hist_down, hist_up, hist_prev, hist_next, wall_rows;
+    std::vector<std::size_t> to_old, perm;
+    MigrationBuffers migration;
+    ArrivedHistories<history_type> arrived;
+  };
+  SlabScratch slab_scratch_;
   std::vector<std::uint64_t> list_gids_;  // global id of every row of the list at its build (split)
   std::size_t list_owned_ = 0;            // owned rows at the list's build (split)
   double time_ = 0.0, dt_ = 0.0, skin_ = 0.0, rebuild_seconds_ = 0.0;
