@@ -251,6 +251,8 @@ Outcome analyse_dune_run(DuneStudy& study, const Grains& grains, const InitialPi
   o.section_from = std::max(study.sections_from, std::isfinite(o.tc) ? 1.5 * o.tc : 0.0);
   o.section_down = section_means(study.section_flux, o.section_from, study.sections_from, false);
   o.section_net = section_means(study.section_flux, o.section_from, study.sections_from, true);
+  for (std::size_t q = 0; q < study.section_fx.size(); ++q)
+    o.section_fx_median.push_back(median_of(study.section_fx[q])), o.section_fz_median.push_back(median_of(study.section_fz[q]));
   if (o.section_from >= study.section_flux.interval_start(study.section_flux.intervals())) o.section_from = study.sections_from;
   return o;
 }

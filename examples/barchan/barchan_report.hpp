@@ -41,6 +41,7 @@ struct Outcome {
   /// Cross sections that go with the dune (fractions of stoss toe to crest), and their mean
   /// grains per counting interval from `section_from` (s): downstream and net.
   std::vector<double> sections, section_down, section_net;
+  std::vector<double> section_fx_median, section_fz_median;  ///< N, of the grains overtaking each section
   double section_from = 0;
   double u_tau_final = 0, tau_final = 0, u_bulk_final = 0;  ///< m/s, m^2/s^2, m/s
   double sec_per_sim_sec = 0, median_step = 0, session_wall = 0;
@@ -121,6 +122,7 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
   j.set("grains_crossing_planes", o.plane_net).set("flux_planes_x", o.planes);
   j.set("section_fractions_stoss_to_crest", o.sections).set("section_mean_from_s", o.section_from);
   j.set("section_down_per_interval", o.section_down).set("section_net_per_interval", o.section_net);
+  j.set("section_median_Fpx", o.section_fx_median).set("section_median_Fpz", o.section_fz_median);
   j.set("u_tau_spinup", spin.u_tau).set("u_tau_final", o.u_tau_final);
   j.set("shields_measured", theta_final).set("re_bulk", o.u_bulk_final * p.ly / p.nu);
   j.set("spinup_wall_seconds", spin.wall).set("spinup_reused", spin.reused).set("spinup_seeded", spin.seeded).set("pour_wall_seconds", rec.pour_wall);
@@ -175,6 +177,9 @@ io::JsonObject write_summary_and_report(const P& p, const io::JsonObject& params
   r << "/ ";
   for (double n : o.section_net) r << num(n) << " ";
   r << "| Fig. 13: roughly constant after ~1.5 t_c, rising toward the crest |\n";
+  r << "| median F_px of the grains overtaking those sections (N) | ";
+  for (double f : o.section_fx_median) r << num(f) << " ";
+  r << "| Fig. 15: higher upstream, decaying toward the crest |\n";
   if (o.fixed.samples > 0)
     r << "| fixed-bed max of -u'v' / u*^2 over the stoss stations (x/L where) | " << num(o.fixed.uv_max) << " (x/L = "
       << num(o.fixed.uv_max_at) << ", " << o.fixed.samples << " fields, " << num(p.fixed_bed) << " s) | ~1.1 at -1.2 < x/L < -0.6 (10,000 fields) |\n";

@@ -146,6 +146,14 @@ inline HornGrains analyse_horn_grains(const analysis::DuneTracker& tracker, cons
   return h;
 }
 
+/// Median of a sample (NaN when empty).
+inline double median_of(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
 /// PDFs of the streamwise and spanwise forces on the grains crossing each plane downstream
 /// (`name`_x.csv, `name`_z.csv: one column per plane over a common symmetric range).
 inline void write_plane_force_pdfs(const std::vector<std::vector<double>>& fx, const std::vector<std::vector<double>>& fz,
@@ -153,11 +161,20 @@ inline void write_plane_force_pdfs(const std::vector<std::vector<double>>& fx, c
   const std::size_t np = fx.size();
   std::vector<std::string> cols{"F"};
   for (std::size_t q = 0; q < np; ++q) cols.push_back("x" + std::to_string(q));
+  // The range: twice the 99th percentile of |F| over every plane and both components, so
+  // the few collisions of 10-100 times the typical force do not squeeze the PDFs' cores
+  // into a few points (the densities are of the whole sample; only the drawn range is cut).
+  std::vector<double> mag;
+  for (std::size_t q = 0; q < np; ++q) {
+    for (double v : fx[q]) mag.push_back(std::abs(v));
+    for (double v : fz[q]) mag.push_back(std::abs(v));
+  }
   double fmax = 1e-12;
-  for (std::size_t q = 0; q < np; ++q)
-    for (double v : fx[q]) fmax = std::max(fmax, std::abs(v));
-  for (std::size_t q = 0; q < np; ++q)
-    for (double v : fz[q]) fmax = std::max(fmax, std::abs(v));
+  if (!mag.empty()) {
+    const auto at99 = mag.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(mag.size() - 1));
+    std::nth_element(mag.begin(), at99, mag.end());
+    fmax = std::max(fmax, 2.0 * *at99);
+  }
   const auto at = analysis::linspace(-fmax, fmax, 201);
   io::CsvTable tx(cols), tz(cols);
   std::vector<std::vector<double>> px(np), pz(np);
