@@ -38,10 +38,11 @@ if(TARGET lesdem-barchan)
   # state.bin writes are too short for --aim to catch: none in three aimed kills), resumed
   # each time from its state.bin (a kill before the coupled phase has left one starts again: the example reuses the spin-up
   # field and the pile it finds complete); the final flow, bed and dune series equal an
-  # uninterrupted run's byte for byte.
+  # uninterrupted run's byte for byte, the counts through the sections that go with the dune
+  # included (their counter and places go through the checkpoint).
   add_test(NAME example.barchan.kill_and_resume
            COMMAND ${PROJECT_SOURCE_DIR}/tests/kill_and_resume.sh --exe $<TARGET_FILE:lesdem-barchan> --work ${_out}_killed
-                   --kills 6 --delay 150:1500 --state state.bin --compare "fluid.bin bed_final.vti dune.csv"
+                   --kills 6 --delay 150:1500 --state state.bin --compare "fluid.bin bed_final.vti dune.csv section_flux.csv"
                    --checkpointing "--set checkpoint_minutes=0.0015"
                    -- --preset smoke --threads 1 --quiet --set spinup_from= --set t_end=0.4 --set fixed_bed=0)
   set_tests_properties(example.barchan.kill_and_resume PROPERTIES LABELS barchan)
