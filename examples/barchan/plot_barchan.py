@@ -83,39 +83,32 @@ def main(argv):
                              os.path.join(out, "horn_angle.png"), polar=True,
                              title="initial angle of horn grains (flow at 270 deg)"):
             made.append("horn_angle.png")
-    # Fig. 13: grains crossing the planes per interval vs t / t_c.
-    f = rows("flux.csv")
-    if f is not None:
+    def counts_plot(f, column, labels, ylabel, png):
+        # Grains per counting interval through each plane or section against t / t_c.
         fig, ax = plt.subplots(figsize=(5.5, 3.8))
         tt = 0.5 * (f["t_start"] + f["t_end"])
-        planes = s.get("flux_planes_x", [])
-        for q in range(len(planes)):
-            ax.plot(tt / tc if tc else tt, f[f"net_{q}"], "o-", ms=3, mfc="none", label=f"x = {planes[q] * 1e3:.1f} mm")
+        for q, label in enumerate(labels):
+            ax.plot(tt / tc if tc else tt, f[f"{column}_{q}"], "o-", ms=3, mfc="none", label=label)
         ax.set_xlabel("t / t_c" if tc else "t [s]")
-        ax.set_ylabel(f"grains crossing per {par['flux_interval']:.3g} s")
+        ax.set_ylabel(f"{ylabel} per {par['flux_interval']:.3g} s")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(os.path.join(out, "flux.png"), dpi=130)
+        fig.savefig(os.path.join(out, png), dpi=130)
         plt.close(fig)
-        made.append("flux.png")
+        made.append(png)
+
+    # Fig. 13: grains crossing the planes fixed in the channel per interval vs t / t_c.
+    f = rows("flux.csv")
+    if f is not None:
+        counts_plot(f, "net", [f"x = {x * 1e3:.1f} mm" for x in s.get("flux_planes_x", [])], "grains crossing",
+                    "flux.png")
     # Fig. 13 as the paper measures it: grains crossing cross sections that go with the dune.
     f = rows("section_flux.csv")
     fr = s.get("section_fractions_stoss_to_crest", [])
     if f is not None and fr:
-        fig, ax = plt.subplots(figsize=(5.5, 3.8))
-        tt = 0.5 * (f["t_start"] + f["t_end"])
-        for q in range(len(fr)):
-            ax.plot(tt / tc if tc else tt, f[f"down_{q}"], "o-", ms=3, mfc="none",
-                    label=f"{fr[q]:.2g} of stoss toe to crest")
-        ax.set_xlabel("t / t_c" if tc else "t [s]")
-        ax.set_ylabel(f"grains overtaking the section per {par['flux_interval']:.3g} s")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "section_flux.png"), dpi=130)
-        plt.close(fig)
-        made.append("section_flux.png")
+        counts_plot(f, "down", [f"{x:.2g} of stoss toe to crest" for x in fr], "grains overtaking the section",
+                    "section_flux.png")
     # Fig. 14: resultant force on the tracked grain.
     if rows("tracked_grain_force.csv") is not None:
         if pl.plot_time_series(os.path.join(out, "tracked_grain_force.csv"), "t", ["Fpx", "Fpz"],
