@@ -66,20 +66,25 @@ inline SpinupOptions spinup_options(const Params& p, const std::filesystem::path
                        .t_after_seed = p.t_after_seed, .label = p.preset, .progress = popt};
 }
 
+/// The start of the first counting interval at or after `from` (s), or when none is, of the
+/// first at or after `otherwise`: where the section means begin.
+inline double section_window(const analysis::PlaneFluxCounter& c, double from, double otherwise) {
+  for (double t : {from, otherwise})
+    for (std::size_t m = 0; m < c.intervals(); ++m)
+      if (c.interval_start(m) >= t) return c.interval_start(m);
+  return otherwise;
+}
+
 /// Mean grains per counting interval through each cross section over the intervals that
-/// start at or after `from` (s), or when none does after `otherwise`: downstream only, or net.
-inline std::vector<double> section_means(const analysis::PlaneFluxCounter& c, double from, double otherwise, bool net) {
+/// start at or after `from` (s): downstream only, or net.
+inline std::vector<double> section_means(const analysis::PlaneFluxCounter& c, double from, bool net) {
   std::vector<double> mean(c.planes().size(), 0.0);
-  std::size_t n = 0, m0 = 0;
-  auto first_from = [&](double t) {
-    std::size_t m = 0;
-    while (m < c.intervals() && c.interval_start(m) < t) ++m;
-    return m;
-  };
-  m0 = first_from(from);
-  if (m0 == c.intervals()) m0 = first_from(otherwise);
-  for (std::size_t m = m0; m < c.intervals(); ++m, ++n)
+  std::size_t n = 0;
+  for (std::size_t m = 0; m < c.intervals(); ++m) {
+    if (c.interval_start(m) < from) continue;
+    ++n;
     for (std::size_t q = 0; q < mean.size(); ++q) mean[q] += net ? c.net(q, m) : c.down(q, m);
+  }
   for (double& v : mean) v = n ? v / static_cast<double>(n) : 0.0;
   return mean;
 }
@@ -248,12 +253,12 @@ Outcome analyse_dune_run(DuneStudy& study, const Grains& grains, const InitialPi
   for (std::size_t q = 0; q < so.planes.size(); ++q) o.plane_net.push_back(study.flux.total_net(q));
   o.sections = study.section_fractions;
   // The paper: a transient up to ~1.5 t_c, then roughly constant.
-  o.section_from = std::max(study.sections_from, std::isfinite(o.tc) ? 1.5 * o.tc : 0.0);
-  o.section_down = section_means(study.section_flux, o.section_from, study.sections_from, false);
-  o.section_net = section_means(study.section_flux, o.section_from, study.sections_from, true);
+  o.section_from = section_window(study.section_flux, std::max(study.sections_from, std::isfinite(o.tc) ? 1.5 * o.tc : 0.0),
+                                  study.sections_from);
+  o.section_down = section_means(study.section_flux, o.section_from, false);
+  o.section_net = section_means(study.section_flux, o.section_from, true);
   for (std::size_t q = 0; q < study.section_fx.size(); ++q)
     o.section_fx_median.push_back(median_of(study.section_fx[q])), o.section_fz_median.push_back(median_of(study.section_fz[q]));
-  if (o.section_from >= study.section_flux.interval_start(study.section_flux.intervals())) o.section_from = study.sections_from;
   return o;
 }
 

@@ -94,19 +94,11 @@ struct DuneStudy {
         force_series.add_row({t, forces.force(tracked_id, 0), forces.force(tracked_id, 1), forces.force(tracked_id, 2),
                               x[0], x[1], x[2]});
       }
-    for (const auto& e : section_flux_update(pa, t))
-      if (e.index >= 0 && e.direction > 0) {
-        const auto id = pa.template get<dem::field::GlobalId>(static_cast<std::size_t>(e.index));
-        if (forces.follows(id)) section_fx[e.plane].push_back(forces.force(id, 0)), section_fz[e.plane].push_back(forces.force(id, 2));
-      }
+    keep_forces(pa, section_flux_update(pa, t), section_fx, section_fz);
     const auto& events = flux.update(t, std::span<const std::uint64_t>(pa.template data<dem::field::GlobalId>(), n),
                                      std::span<const double>(pa.template data<dem::field::Position>(), 3 * n),
                                      std::span<const double>(pa.template data<dem::field::Mass>(), n));
-    for (const auto& e : events)
-      if (e.index >= 0 && e.direction > 0) {
-        const auto id = pa.template get<dem::field::GlobalId>(static_cast<std::size_t>(e.index));
-        if (forces.follows(id)) plane_fx[e.plane].push_back(forces.force(id, 0)), plane_fz[e.plane].push_back(forces.force(id, 2));
-      }
+    keep_forces(pa, events, plane_fx, plane_fz);
   }
 
   /// One analysis frame at t: bed map, dune geometry, grain tracks.
@@ -155,6 +147,17 @@ struct DuneStudy {
   // Intercept (m) and slope (m/s) at fit_t_ of the stoss toe's and the crest's lines.
   double stoss_[2], crest_[2];
   double fit_t_ = 0.0;
+
+  // The resultant forces of the grains that crossed downstream, per plane.
+  template <class Particles>
+  void keep_forces(const Particles& pa, const std::vector<analysis::CrossingEvent>& events, std::vector<std::vector<double>>& fx,
+                   std::vector<std::vector<double>>& fz) const {
+    for (const auto& e : events)
+      if (e.index >= 0 && e.direction > 0) {
+        const auto id = pa.template get<dem::field::GlobalId>(static_cast<std::size_t>(e.index));
+        if (forces.follows(id)) fx[e.plane].push_back(forces.force(id, 0)), fz[e.plane].push_back(forces.force(id, 2));
+      }
+  }
 
   static std::vector<double> section_places(const std::vector<double>& fractions, double stoss, double crest) {
     std::vector<double> x;

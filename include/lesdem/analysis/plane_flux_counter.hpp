@@ -279,6 +279,7 @@ class PlaneFluxCounter {
         if (side_old < 0.0 && side_new >= 0.0 && x_new > x_old) dir = +1;
         else if (side_new < 0.0 && side_old >= 0.0 && x_new < x_old) dir = -1;
         if (!dir) continue;
+        // A plane at rest keeps the fixed planes' formula, so their crossing times (and bins) stay bit for bit.
         const double f = xp_old == xp ? (xp - x_old) / (x_new - x_old) : side_old / (side_old - side_new);
         const double tc = t_prev_ + f * (t - t_prev_);
         const double fm = std::floor((tc - t0_) / interval_);
